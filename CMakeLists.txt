@@ -1,0 +1,51 @@
+# Copyright (c) 2026 the beadpack authors
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.22)
+project(beadpack VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(BEADPACK_WERROR "Treat warnings as errors (on by default under CI=true)" OFF)
+if(DEFINED ENV{CI} AND "$ENV{CI}" STREQUAL "true")
+  set(BEADPACK_WERROR ON)
+endif()
+option(BEADPACK_TESTS "Build the tests" ON)
+
+# Every dependency is a Debian package (scripts/setup installs them); nothing is downloaded.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(beadpack_warnings INTERFACE)
+target_compile_options(beadpack_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${BEADPACK_WERROR}>:-Werror>)
+
+# The git revision goes into every output file, so any result can be rerun exactly.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE BEADPACK_GIT_REVISION
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+execute_process(COMMAND git status --porcelain --untracked-files=no
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE BEADPACK_GIT_DIRTY
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT BEADPACK_GIT_REVISION)
+  set(BEADPACK_GIT_REVISION "unknown")
+elseif(BEADPACK_GIT_DIRTY)
+  set(BEADPACK_GIT_REVISION "${BEADPACK_GIT_REVISION}-dirty")
+endif()
+
+add_subdirectory(src)
+if(BEADPACK_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,68 @@
+# Copyright (c) 2026 the beadpack authors
+# SPDX-License-Identifier: MIT
+#
+# One library per layer (see ARCHITECTURE.md). Sources are globbed per folder so that
+# a new file in a module needs no edit here; the link lines below are the dependency
+# arrows of the design: a packer never links another packer.
+
+add_library(beadpack_core STATIC)
+file(GLOB core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+target_sources(beadpack_core PRIVATE ${core_sources})
+target_include_directories(beadpack_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(beadpack_core PUBLIC Eigen3::Eigen PRIVATE beadpack_warnings)
+target_compile_definitions(beadpack_core PRIVATE BEADPACK_GIT_REVISION="${BEADPACK_GIT_REVISION}"
+  BEADPACK_VERSION="${PROJECT_VERSION}")
+
+macro(beadpack_module name dir)
+  file(GLOB ${name}_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT ${name}_sources)
+    # A module whose first source has not landed yet still links.
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}_empty.cpp "")
+    set(${name}_sources ${CMAKE_CURRENT_BINARY_DIR}/${name}_empty.cpp)
+  endif()
+  add_library(${name} STATIC ${${name}_sources})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE beadpack_warnings)
+endmacro()
+
+beadpack_module(beadpack_geometry geometry)
+target_link_libraries(beadpack_geometry PUBLIC beadpack_core)
+
+beadpack_module(beadpack_scene scene)
+target_link_libraries(beadpack_scene PUBLIC beadpack_core PRIVATE tomlplusplus::tomlplusplus)
+
+beadpack_module(beadpack_neighbors neighbors)
+target_link_libraries(beadpack_neighbors PUBLIC beadpack_core)
+
+beadpack_module(beadpack_dem packers/dem)
+target_link_libraries(beadpack_dem PUBLIC beadpack_core beadpack_geometry beadpack_scene
+  beadpack_neighbors OpenMP::OpenMP_CXX)
+
+beadpack_module(beadpack_deposition packers/deposition)
+target_link_libraries(beadpack_deposition PUBLIC beadpack_core beadpack_geometry beadpack_scene
+  beadpack_neighbors)
+
+beadpack_module(beadpack_ls packers/ls)
+target_link_libraries(beadpack_ls PUBLIC beadpack_core beadpack_geometry beadpack_scene
+  beadpack_neighbors)
+
+beadpack_module(beadpack_packers packers)
+target_link_libraries(beadpack_packers PUBLIC beadpack_dem beadpack_deposition beadpack_ls)
+
+beadpack_module(beadpack_analysis analysis)
+target_link_libraries(beadpack_analysis PUBLIC beadpack_core beadpack_geometry beadpack_scene
+  beadpack_neighbors PRIVATE Boost::graph)
+
+beadpack_module(beadpack_stats stats)
+target_link_libraries(beadpack_stats PUBLIC beadpack_core PRIVATE GSL::gsl)
+
+beadpack_module(beadpack_io io)
+target_link_libraries(beadpack_io PUBLIC beadpack_core beadpack_scene beadpack_analysis
+  beadpack_stats beadpack_packers PRIVATE nlohmann_json::nlohmann_json)
+
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+add_executable(beadpack ${app_sources})
+target_link_libraries(beadpack PRIVATE beadpack_io beadpack_packers beadpack_analysis
+  beadpack_stats beadpack_scene CLI11::CLI11 nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+  Threads::Threads beadpack_warnings)
+set_target_properties(beadpack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

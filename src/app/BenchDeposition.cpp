@@ -1,0 +1,11 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+#include "app/Bench.hpp"
+#include "core/Errors.hpp"
+
+namespace beadpack::app {
+
+// Placeholder until the deposition benchmark lands with its issue.
+int bench_deposition(const BenchOptions&) { throw InputError("'beadpack bench deposition' is not built yet"); }
+
+}  // namespace beadpack::app

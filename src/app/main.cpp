@@ -1,0 +1,57 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+#include <exception>
+#include <iostream>
+#include <new>
+#include <string>
+
+#include "app/Commands.hpp"
+#include "core/Errors.hpp"
+#include "core/Version.hpp"
+
+int main(int argc, char** argv) {
+  using namespace beadpack;
+  CLI::App cli{"beadpack: packs spheres three ways (dem, deposition, ls) on one scene and "
+               "measures every packing with one analysis."};
+  cli.name("beadpack");
+  cli.require_subcommand(0, 1);
+  cli.set_version_flag("--version", std::string("beadpack ") + std::string(version()) +
+                                        " (revision " + std::string(git_revision()) + ")");
+  app::Action chosen;
+  app::add_run_command(cli, chosen);
+  app::add_analyze_command(cli, chosen);
+  app::add_compare_command(cli, chosen);
+  app::add_sweep_command(cli, chosen);
+  app::add_regress_command(cli, chosen);
+  app::add_bench_command(cli, chosen);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Bad flags are bad input: exit 2, whatever CLI11's own code would be.
+    cli.exit(e);
+    return 2;
+  }
+  if (!chosen) {
+    std::cout << cli.help();
+    return 0;
+  }
+  try {
+    return chosen();
+  } catch (const InputError& e) {
+    std::cerr << "beadpack: error: " << e.what() << "\n";
+    return 2;
+  } catch (const RunError& e) {
+    std::cerr << "beadpack: run failed: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "beadpack: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "beadpack: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,19 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+
+#include "core/Packing.hpp"
+#include "scene/Scene.hpp"
+
+namespace beadpack {
+
+/// The analysis of one packing as report.json holds it (keys of DESIGN.md "report.json"):
+/// runs every compute of src/analysis with `settings`; `seed` drives the random parts
+/// (parking-number trials), so one packing and one seed give one report.
+nlohmann::json analysis_report(const Packing& packing, const AnalysisSettings& settings,
+                               std::uint64_t seed);
+
+}  // namespace beadpack

@@ -1,0 +1,95 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+#include "neighbors/CellGrid.hpp"
+
+#include <stdexcept>
+
+namespace beadpack {
+
+namespace {
+// Levels hold radii in (r_hi/2, r_hi]: within a level the size spread is at most 2, so a cell
+// holds O(1) spheres of its level. Eight levels cover a size ratio of 256.
+constexpr std::size_t max_levels = 8;
+// A level never gets more cells than this (memory); past it the cells grow instead.
+constexpr double max_cells_per_level = 1 << 24;
+}  // namespace
+
+CellGrid::CellGrid(const Domain& domain, double r_min, double r_max, double reach)
+    : m_domain(domain), m_r_max(r_max) {
+  if (!(r_min > 0.0) || !(r_max >= r_min) || !(reach >= 0.0)) {
+    throw std::invalid_argument("CellGrid: need 0 < r_min <= r_max and reach >= 0");
+  }
+  std::size_t levels = 1;
+  while (levels < max_levels && r_max / std::pow(2.0, static_cast<double>(levels)) >= r_min) ++levels;
+  const Vec3 length = domain.length();
+  for (std::size_t l = 0; l < levels; ++l) {
+    Level g;
+    g.r_hi = r_max / std::pow(2.0, static_cast<double>(l));
+    double edge = 2.0 * g.r_hi + reach;
+    // Enlarge cells until the level fits the memory cap.
+    for (;;) {
+      double cells = 1.0;
+      for (int a = 0; a < 3; ++a) cells *= std::max(1.0, std::floor(length[a] / edge));
+      if (cells <= max_cells_per_level) break;
+      edge *= 1.26;
+    }
+    std::size_t total = 1;
+    for (int a = 0; a < 3; ++a) {
+      const auto ua = static_cast<std::size_t>(a);
+      g.n[ua] = std::max(1, static_cast<int>(std::floor(length[a] / edge)));
+      // Periodic axes need cells that tile the period exactly; closed axes keep the edge.
+      const double e = m_domain.periodic[ua] ? length[a] / g.n[ua] : edge;
+      if (!m_domain.periodic[ua]) g.n[ua] = std::max(1, static_cast<int>(std::ceil(length[a] / edge)));
+      g.inverse_edge[ua] = 1.0 / e;
+      total *= static_cast<std::size_t>(g.n[ua]);
+    }
+    g.head.assign(total, -1);
+    m_levels.push_back(std::move(g));
+  }
+}
+
+void CellGrid::clear() {
+  for (auto& g : m_levels) {
+    if (g.population == 0) continue;
+    std::fill(g.head.begin(), g.head.end(), -1);
+    g.population = 0;
+  }
+  m_count = 0;
+}
+
+std::size_t CellGrid::level_of(double radius) const {
+  std::size_t level = 0;
+  double hi = m_r_max;
+  while (level + 1 < m_levels.size() && radius <= 0.5 * hi) {
+    hi *= 0.5;
+    ++level;
+  }
+  return level;
+}
+
+std::size_t CellGrid::cell_of(const Level& g, const Vec3& x) const {
+  std::array<int, 3> c{};
+  for (int a = 0; a < 3; ++a) {
+    const auto ua = static_cast<std::size_t>(a);
+    int i = static_cast<int>(std::floor((x[a] - m_domain.lower[a]) * g.inverse_edge[ua]));
+    i = m_domain.periodic[ua] ? wrap(i, g.n[ua], a) : std::clamp(i, 0, g.n[ua] - 1);
+    // Round-off at the upper periodic edge can give n; wrap puts it back to 0.
+    c[ua] = i;
+  }
+  return (static_cast<std::size_t>(c[2]) * static_cast<std::size_t>(g.n[1]) +
+          static_cast<std::size_t>(c[1])) * static_cast<std::size_t>(g.n[0]) +
+         static_cast<std::size_t>(c[0]);
+}
+
+void CellGrid::insert(std::uint32_t id, const Vec3& x, double radius) {
+  if (!x.allFinite()) throw std::invalid_argument("CellGrid::insert: position is not finite");
+  Level& g = m_levels[level_of(radius)];
+  if (id >= m_next.size()) m_next.resize(static_cast<std::size_t>(id) + 1, -1);
+  const std::size_t cell = cell_of(g, x);
+  m_next[id] = g.head[cell];
+  g.head[cell] = static_cast<std::int32_t>(id);
+  ++g.population;
+  ++m_count;
+}
+
+}  // namespace beadpack

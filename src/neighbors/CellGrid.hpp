@@ -1,0 +1,111 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "neighbors/Domain.hpp"
+
+namespace beadpack {
+
+/// A multi-level cell grid (one uniform grid per size class, radii binned by factors of two),
+/// so that at a size ratio of 3–10 small spheres are found in small cells and large ones in
+/// large cells: the work per query stays O(1) instead of growing with ratio³ as a single
+/// grid sized for the largest sphere would. Spheres are inserted one at a time (deposition)
+/// or all at once (neighbour lists); `clear` keeps the memory, so rebuilding allocates
+/// nothing once the grid has reached its size.
+class CellGrid {
+ public:
+  /// `r_min`, `r_max`: the range of radii to be inserted (m); `reach`: the typical extra
+  /// distance of a query (skin, gap; m) that the cell edges are sized for.
+  CellGrid(const Domain& domain, double r_min, double r_max, double reach);
+
+  const Domain& domain() const { return m_domain; }
+  void clear();
+  /// Adds sphere `id` (ids are small integers; memory grows to the largest id).
+  void insert(std::uint32_t id, const Vec3& x, double radius);
+  std::size_t size() const { return m_count; }
+  std::size_t level_count() const { return m_levels.size(); }
+  /// The level a sphere of this radius goes to (0 holds the largest spheres).
+  std::size_t level_of(double radius) const;
+
+  /// Calls `visit(j)` for every inserted sphere j that may lie within `radius + r_j + reach`
+  /// of `x` (a superset: the caller measures the distance, with `domain().minimum_image`).
+  /// With `larger_only`, only levels holding spheres at least as large as `radius`'s level.
+  template <class Visit>
+  void for_each_candidate(const Vec3& x, double radius, double reach, Visit&& visit,
+                          bool larger_only = false) const {
+    const std::size_t last = larger_only ? level_of(radius) : m_levels.size() - 1;
+    for (std::size_t level = 0; level <= last; ++level) {
+      const Level& g = m_levels[level];
+      if (g.population == 0) continue;
+      const double range = radius + g.r_hi + reach;
+      std::array<int, 3> from{};
+      std::array<int, 3> to{};
+      bool all[3] = {false, false, false};
+      for (int a = 0; a < 3; ++a) {
+        const auto ua = static_cast<std::size_t>(a);
+        const double rel_lo = (x[a] - range - m_domain.lower[a]) * g.inverse_edge[ua];
+        const double rel_hi = (x[a] + range - m_domain.lower[a]) * g.inverse_edge[ua];
+        int lo = static_cast<int>(std::floor(rel_lo));
+        int hi = static_cast<int>(std::floor(rel_hi));
+        if (m_domain.periodic[ua]) {
+          if (hi - lo + 1 >= g.n[ua]) {
+            all[a] = true;
+            lo = 0;
+            hi = g.n[ua] - 1;
+          }
+        } else {
+          lo = std::clamp(lo, 0, g.n[ua] - 1);
+          hi = std::clamp(hi, 0, g.n[ua] - 1);
+        }
+        from[ua] = lo;
+        to[ua] = hi;
+      }
+      for (int i = from[0]; i <= to[0]; ++i) {
+        const int ci = all[0] ? i : wrap(i, g.n[0], 0);
+        for (int j = from[1]; j <= to[1]; ++j) {
+          const int cj = all[1] ? j : wrap(j, g.n[1], 1);
+          for (int k = from[2]; k <= to[2]; ++k) {
+            const int ck = all[2] ? k : wrap(k, g.n[2], 2);
+            const std::size_t cell =
+                (static_cast<std::size_t>(ck) * static_cast<std::size_t>(g.n[1]) +
+                 static_cast<std::size_t>(cj)) * static_cast<std::size_t>(g.n[0]) +
+                static_cast<std::size_t>(ci);
+            for (std::int32_t id = g.head[cell]; id >= 0; id = m_next[static_cast<std::size_t>(id)]) {
+              visit(static_cast<std::uint32_t>(id));
+            }
+          }
+        }
+      }
+    }
+  }
+
+ private:
+  struct Level {
+    double r_hi = 0.0;  ///< largest radius this level holds, m
+    std::array<double, 3> inverse_edge{};
+    std::array<int, 3> n{};
+    std::vector<std::int32_t> head;
+    std::size_t population = 0;
+  };
+
+  int wrap(int index, int n, int axis) const {
+    if (!m_domain.periodic[static_cast<std::size_t>(axis)]) return index;
+    index %= n;
+    return index < 0 ? index + n : index;
+  }
+  std::size_t cell_of(const Level& g, const Vec3& x) const;
+
+  Domain m_domain;
+  double m_r_max = 0.0;
+  std::vector<Level> m_levels;
+  std::vector<std::int32_t> m_next;
+  std::size_t m_count = 0;
+};
+
+}  // namespace beadpack

@@ -1,0 +1,117 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/Container.hpp"
+#include "core/Species.hpp"
+
+namespace beadpack {
+
+/// What goes into the vessel: solid volume fractions per species (index = species index),
+/// and how much: an exact count or the settled bed height aimed for.
+struct Composition {
+  std::vector<double> volume_fractions;  ///< sums to 1
+  std::optional<std::size_t> count;
+  std::optional<double> fill_height;     ///< m
+  bool operator==(const Composition&) const = default;
+};
+
+/// Contact mechanics of the beads (DEM only).
+struct Material {
+  enum class NormalModel { Hertz, Linear };
+  NormalModel normal_model = NormalModel::Hertz;
+  double youngs_modulus = 5.0e6;  ///< Pa (hertz)
+  double poisson_ratio = 0.3;     ///< (hertz)
+  double stiffness = 1.0e4;       ///< N/m (linear)
+  double restitution = 0.5;       ///< normal coefficient of restitution, (0, 1]
+  double friction = 0.3;          ///< particle–particle Coulomb coefficient
+  double wall_friction = 0.3;     ///< particle–wall Coulomb coefficient
+  double rolling_friction = 0.0;  ///< μ_r (dimensionless, LIGGGHTS cdt); 0 turns it off
+  double cohesion = 0.0;          ///< J/m²; only 0 is modelled (a scene asking more is refused)
+  bool operator==(const Material&) const = default;
+};
+
+/// [dem] settings.
+struct DemSettings {
+  double dt_factor = 0.02;            ///< fraction of the shortest contact duration
+  double settle_speed = 1.0e-3;       ///< m/s: settled when every particle is slower
+  double max_time = 10.0;             ///< s of simulated time before giving up
+  bool allow_unstable = false;        ///< accept a dt_factor above the stable limit
+  double insert_speed = 0.5;          ///< m/s, downward speed of inserted particles
+  double insert_speed_spread = 0.05;  ///< m/s, uniform spread of each velocity component
+  double skin = 0.1;                  ///< Verlet skin as a fraction of the smallest diameter
+  double settle_window = 0.05;        ///< s the max speed must stay below settle_speed
+  double gravity = 9.81;              ///< m/s², along −z
+  bool operator==(const DemSettings&) const = default;
+};
+
+/// [deposition] settings.
+struct DepositionSettings {
+  int trials = 1;          ///< drops per sphere, the lowest rest kept
+  int max_rolls = 1000;    ///< roll steps before a sphere that found no rest is an error
+  bool operator==(const DepositionSettings&) const = default;
+};
+
+/// [ls] settings.
+struct LsSettings {
+  enum class Boundary { Container, Periodic };
+  Boundary boundary = Boundary::Container;
+  double growth_rate = 1.0e-2;      ///< dimensionless (see packers/ls)
+  double max_pressure = 1.0e12;     ///< reduced pressure PV/(NkT) that ends the run
+  double max_collision_rate = 1.0e6;  ///< collisions per particle per unit time that ends it
+  double initial_fraction = 0.3;    ///< packing fraction of the random start
+  bool operator==(const LsSettings&) const = default;
+};
+
+/// [analysis] settings.
+struct AnalysisSettings {
+  struct Capillary {
+    double surface_tension = 0.87;  ///< N/m
+    double contact_angle = 140.0;   ///< degrees
+    double pressure = 0.9e5;        ///< Pa
+    bool operator==(const Capillary&) const = default;
+  };
+  struct SensorInset {
+    double wall = 1.0;  ///< largest-bead diameters
+    double base = 2.0;
+    double top = 2.0;
+    bool operator==(const SensorInset&) const = default;
+  };
+  Capillary capillary;
+  std::optional<double> gap;  ///< m; when absent, gap = 2 r_c from `capillary`
+  SensorInset sensor_inset;
+  int parking_trials = 20;    ///< random-sequential-adsorption trials for the parking number
+
+  /// r_c = 2σ|cosθ|/P, m.
+  double capillary_radius() const;
+  /// The contact gap in use, m.
+  double contact_gap() const;
+  bool operator==(const AnalysisSettings&) const = default;
+};
+
+/// The one validated input model. Parsed and validated once (scene/SceneFile.hpp): every
+/// later stage may assume every field is in range.
+struct Scene {
+  std::string name;
+  Container container;
+  std::vector<Species> species;
+  Composition composition;
+  std::optional<Material> material;  ///< only dem needs it
+  DemSettings dem;
+  DepositionSettings deposition;
+  LsSettings ls;
+  AnalysisSettings analysis;
+
+  /// Index of the species called `name`, or -1.
+  int species_index(const std::string& name) const;
+  /// Largest diameter any bead can have, m.
+  double largest_diameter() const;
+  double smallest_diameter() const;
+  bool operator==(const Scene&) const = default;
+};
+
+}  // namespace beadpack

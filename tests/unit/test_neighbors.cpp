@@ -1,0 +1,102 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+#include <catch2/catch.hpp>
+#include <set>
+#include <utility>
+
+#include "core/Rng.hpp"
+#include "neighbors/NeighborList.hpp"
+
+using namespace beadpack;
+
+namespace {
+// The oracle: all pairs by brute force.
+std::set<std::pair<std::uint32_t, std::uint32_t>> brute_pairs(const Domain& domain,
+                                                              const std::vector<Vec3>& x,
+                                                              const std::vector<double>& r,
+                                                              double skin) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  for (std::uint32_t i = 0; i < x.size(); ++i)
+    for (std::uint32_t j = i + 1; j < x.size(); ++j) {
+      const double reach = r[i] + r[j] + skin;
+      if (domain.minimum_image(x[j] - x[i]).squaredNorm() < reach * reach) pairs.insert({i, j});
+    }
+  return pairs;
+}
+
+void random_spheres(Rng& rng, const Domain& d, std::size_t n, double r_small, double r_large,
+                    double large_share, std::vector<Vec3>& x, std::vector<double>& r) {
+  for (std::size_t i = 0; i < n; ++i) {
+    x.emplace_back(rng.uniform(d.lower.x(), d.upper.x()), rng.uniform(d.lower.y(), d.upper.y()),
+                   rng.uniform(d.lower.z(), d.upper.z()));
+    r.push_back(rng.uniform() < large_share ? r_large : r_small * rng.uniform(0.8, 1.0));
+  }
+}
+}  // namespace
+
+TEST_CASE("neighbour lists equal brute force, closed and periodic, size ratio 10", "[neighbors]") {
+  for (bool periodic : {false, true}) {
+    Domain d;
+    d.lower = Vec3(-1, -1, 0);
+    d.upper = Vec3(1, 1.5, 3);
+    d.periodic = {periodic, periodic, false};
+    Rng rng(periodic ? 11 : 12);
+    std::vector<Vec3> x;
+    std::vector<double> r;
+    random_spheres(rng, d, 1500, 0.02, 0.2, 0.05, x, r);
+    const double skin = 0.01;
+    const auto expected = brute_pairs(d, x, r, skin);
+    REQUIRE(expected.size() > 100);  // the test must exercise real pairs
+
+    const auto half = build_neighbor_list(d, x, r, skin, NeighborList::Kind::Half);
+    std::set<std::pair<std::uint32_t, std::uint32_t>> got;
+    for (std::uint32_t i = 0; i < x.size(); ++i)
+      for (auto j : half.of(i)) {
+        REQUIRE(j > i);
+        got.insert({i, j});
+      }
+    REQUIRE(half.entry_count() == expected.size());  // no duplicates
+    REQUIRE(got == expected);
+
+    const auto full = build_neighbor_list(d, x, r, skin, NeighborList::Kind::Full);
+    REQUIRE(full.entry_count() == 2 * expected.size());
+    for (std::uint32_t i = 0; i < x.size(); ++i) {
+      const auto row = full.of(i);
+      REQUIRE(std::is_sorted(row.begin(), row.end()));
+      for (auto j : row) REQUIRE(expected.count({std::min(i, j), std::max(i, j)}) == 1);
+    }
+  }
+}
+
+TEST_CASE("spheres outside a closed domain are still found", "[neighbors]") {
+  Domain d;
+  d.lower = Vec3(0, 0, 0);
+  d.upper = Vec3(1, 1, 1);
+  std::vector<Vec3> x{Vec3(0.5, 0.5, 1.30), Vec3(0.5, 0.5, 1.45), Vec3(-0.2, 0.5, 0.5)};
+  std::vector<double> r{0.1, 0.1, 0.1};
+  const auto list = build_neighbor_list(d, x, r, 0.0);
+  REQUIRE(list.entry_count() == 1);
+  REQUIRE(list.of(0).size() == 1);
+  REQUIRE(list.of(0)[0] == 1);
+}
+
+TEST_CASE("incremental grid queries find every sphere within reach", "[neighbors]") {
+  Domain d;
+  d.lower = Vec3(0, 0, 0);
+  d.upper = Vec3(2, 2, 2);
+  CellGrid grid(d, 0.01, 0.1, 0.0);
+  Rng rng(5);
+  std::vector<Vec3> x;
+  std::vector<double> r;
+  random_spheres(rng, d, 800, 0.03, 0.1, 0.2, x, r);
+  for (std::uint32_t i = 0; i < x.size(); ++i) grid.insert(i, x[i], r[i]);
+  for (int q = 0; q < 200; ++q) {
+    const Vec3 p(rng.uniform(0, 2), rng.uniform(0, 2), rng.uniform(0, 2));
+    const double rp = rng.uniform(0.01, 0.3);
+    std::set<std::uint32_t> found;
+    grid.for_each_candidate(p, rp, 0.05, [&](std::uint32_t j) { found.insert(j); });
+    for (std::uint32_t j = 0; j < x.size(); ++j) {
+      if ((x[j] - p).norm() < rp + r[j] + 0.05) REQUIRE(found.count(j) == 1);
+    }
+  }
+}
