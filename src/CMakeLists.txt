@@ -58,7 +58,7 @@ target_link_libraries(beadpack_stats PUBLIC beadpack_core PRIVATE GSL::gsl)
 
 beadpack_module(beadpack_io io)
 target_link_libraries(beadpack_io PUBLIC beadpack_core beadpack_scene beadpack_analysis
-  beadpack_stats beadpack_packers PRIVATE nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json)
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(beadpack ${app_sources})

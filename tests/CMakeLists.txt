@@ -1,28 +1,54 @@
 # Copyright (c) 2026 the beadpack authors
 # SPDX-License-Identifier: MIT
 #
-# One Catch2 binary per kind of test; files are globbed, so a new test file needs no edit.
-# Every test case is registered with CTest on its own (catch_discover_tests).
+# Tests live in tests/<kind>/<area>/*.cpp (kind: unit, conformance, validation; area: the
+# module under test). Each (kind, area) is one Catch2 binary linking only what that area
+# needs, so a module's tests build without the rest; files are globbed, so a new test file
+# needs no edit. Every test case is registered with CTest on its own.
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-add_library(beadpack_test_support STATIC support/catch_main.cpp)
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-target_sources(beadpack_test_support PRIVATE ${support_sources})
-target_include_directories(beadpack_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(beadpack_test_support PUBLIC Catch2::Catch2 beadpack_io beadpack_packers
-  beadpack_analysis beadpack_stats beadpack_scene beadpack_neighbors beadpack_geometry beadpack_core
-  nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX PRIVATE beadpack_warnings)
-target_compile_definitions(beadpack_test_support PUBLIC
-  BEADPACK_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BEADPACK_BINARY="$<TARGET_FILE:beadpack>"
+add_library(beadpack_test_support INTERFACE)
+target_include_directories(beadpack_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(beadpack_test_support INTERFACE Catch2::Catch2 beadpack_core)
+target_compile_definitions(beadpack_test_support INTERFACE
+  BEADPACK_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BEADPACK_BINARY="${CMAKE_BINARY_DIR}/beadpack"
   BEADPACK_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 
+# What each area's tests link (beyond core and the test support).
+set(area_libs_core "")
+set(area_libs_geometry beadpack_geometry)
+set(area_libs_neighbors beadpack_neighbors)
+set(area_libs_scene beadpack_scene)
+set(area_libs_io beadpack_io beadpack_scene)
+set(area_libs_dem beadpack_dem)
+set(area_libs_deposition beadpack_deposition)
+set(area_libs_ls beadpack_ls)
+set(area_libs_analysis beadpack_analysis beadpack_io)
+set(area_libs_stats beadpack_stats beadpack_io)
+set(area_libs_app beadpack_io beadpack_packers beadpack_analysis beadpack_stats)
+set(area_libs_packers beadpack_packers beadpack_io beadpack_analysis)
+
 foreach(kind unit conformance validation)
-  file(GLOB ${kind}_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*.cpp)
-  if(${kind}_sources)
-    add_executable(test_${kind} ${${kind}_sources})
-    target_link_libraries(test_${kind} PRIVATE beadpack_test_support beadpack_warnings)
-    add_dependencies(test_${kind} beadpack)
-    catch_discover_tests(test_${kind} TEST_PREFIX "${kind}: " PROPERTIES TIMEOUT 900)
-  endif()
+  file(GLOB areas RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${kind} CONFIGURE_DEPENDS
+       ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*)
+  foreach(area IN LISTS areas)
+    if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/${area})
+      continue()
+    endif()
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/${area}/*.cpp)
+    if(NOT sources)
+      continue()
+    endif()
+    set(target test_${kind}_${area})
+    add_executable(${target} ${sources} ${support_sources}
+      ${CMAKE_CURRENT_SOURCE_DIR}/catch_main.cpp)
+    target_link_libraries(${target} PRIVATE beadpack_test_support ${area_libs_${area}}
+      OpenMP::OpenMP_CXX beadpack_warnings)
+    if(area STREQUAL "app" OR area STREQUAL "packers" OR kind STREQUAL "conformance")
+      add_dependencies(${target} beadpack)  # these tests run the executable
+    endif()
+    catch_discover_tests(${target} TEST_PREFIX "${kind}/${area}: " PROPERTIES TIMEOUT 900)
+  endforeach()
 endforeach()
