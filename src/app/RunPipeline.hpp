@@ -1,0 +1,26 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "packers/Packer.hpp"
+
+namespace beadpack::app {
+
+/// One run of one method and its analysis, as `beadpack run` does it.
+struct RunOutcome {
+  RunResult result;
+  nlohmann::json run;     ///< run.json
+  nlohmann::json report;  ///< report.json
+};
+
+/// Runs `method` on `scene` with `seed`, analyses the packing, and, when `out_dir` is not
+/// empty, writes packing.csv, packing.vtk, run.json and report.json into it (each atomically).
+RunOutcome run_and_analyze(const Scene& scene, Method method, std::uint64_t seed,
+                           Progress& progress, const std::filesystem::path& out_dir,
+                           const RunOptions& options = {});
+
+}  // namespace beadpack::app
