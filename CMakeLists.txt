@@ -28,8 +28,10 @@ find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(beadpack_warnings INTERFACE)
+# -Wno-restrict: GCC 12 reports false -Wrestrict hits inside libstdc++'s std::string
+# operator+ at -O2 and above (GCC bugs 105329, 105651); they are not in our code.
 target_compile_options(beadpack_warnings INTERFACE -Wall -Wextra -Wpedantic
-  $<$<BOOL:${BEADPACK_WERROR}>:-Werror>)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict> $<$<BOOL:${BEADPACK_WERROR}>:-Werror>)
 
 # The git revision goes into every output file, so any result can be rerun exactly.
 execute_process(COMMAND git rev-parse --short=12 HEAD

@@ -16,10 +16,8 @@
 namespace beadpack {
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
-  // Built by appends: GCC 12's -Wrestrict misfires on `"." + std::string` (its bug 105329).
-  std::string name(".");
-  name.append(path.filename().string()).append(".tmp.").append(std::to_string(::getpid()));
-  const auto temporary = path.parent_path() / name;
+  const auto temporary =
+      path.parent_path() / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()));
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) {
