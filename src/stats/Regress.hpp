@@ -1,0 +1,84 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+//
+// The logic of `beadpack regress`, on plain data. A reference holds, per group of runs (one
+// group per method) and per metric, the n, mean, sd and sample values of a set of runs; a
+// new set of runs is tested against it metric by metric.
+//
+// How a metric is tested (both sides are the metric's values, one per run):
+//  - reference n >= 2, new n >= 2: Welch's two-sided t-test (unequal variances) and the
+//    two-sample Kolmogorov–Smirnov test (when the reference kept its samples);
+//  - reference n >= 2, one new value: the t prediction test (HypothesisTests.hpp), i.e.
+//    Welch with a single new value, and KS;
+//  - reference n = 1: exact agreement, relative difference at most constant_rel_tol
+//    (same seed, same build must give the same numbers): p = 1 or 0;
+//  - both sides constant: the same exact agreement.
+// Welch detects a shift of the mean, KS a change of shape (spread, skew, a second mode)
+// that leaves the mean alone. Both p-values of every metric of every group go into one
+// Holm–Bonferroni step-down correction (Holm 1979, Scand. J. Statist. 6, 65–70), which
+// keeps the chance of flagging any unchanged metric at most alpha, whatever the dependence
+// between the tests. A metric is significant when either of its adjusted p-values is at most
+// alpha. A metric (or a group) in the reference but absent from the new runs is a failure
+// too; a metric only in the new runs is listed and not tested.
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "stats/Compare.hpp"
+#include "stats/Summary.hpp"
+
+namespace beadpack::stats {
+
+/// Reference statistics of one metric.
+struct ReferenceMetric {
+  std::size_t n = 0;
+  double mean = 0.0;
+  double sd = 0.0;
+  std::vector<double> samples;  ///< the values themselves (for KS); may be empty
+};
+
+/// Group name (a method, or "all") → metric name → reference statistics.
+using Reference = std::map<std::string, std::map<std::string, ReferenceMetric>>;
+
+/// Group name → the metric samples of that group's runs.
+using GroupedSamples = std::map<std::string, MetricSamples>;
+
+/// The reference of a set of runs: every metric with at least one value.
+Reference make_reference(const GroupedSamples& runs);
+
+/// The verdict on one metric.
+struct MetricVerdict {
+  std::string group;
+  std::string metric;
+  ReferenceMetric reference;  ///< without samples
+  Summary current;
+  std::string test;           ///< "welch", "prediction", "exact" or "missing"
+  double welch_p = -1.0;      ///< raw p of the mean test (< 0: not run)
+  double ks_p = -1.0;         ///< raw KS p (< 0: not run)
+  double adjusted_p = 1.0;    ///< smallest Holm-adjusted p of the metric's tests
+  bool significant = false;
+};
+
+struct RegressResult {
+  double alpha = 0.01;
+  std::size_t tests = 0;                ///< p-values in the Holm correction
+  std::vector<MetricVerdict> verdicts;  ///< every reference metric, in group/metric order
+  std::vector<std::string> missing_groups;  ///< in the reference, not in the runs
+  std::vector<std::string> new_metrics;     ///< "group/metric" only in the runs
+  /// Whether any metric changed significantly or anything of the reference is missing.
+  bool failed() const;
+  /// The verdicts that fail.
+  std::vector<const MetricVerdict*> failures() const;
+};
+
+/// Tests `runs` against `reference` at family-wise level `alpha` (0 < alpha < 1).
+RegressResult regress(const Reference& reference, const GroupedSamples& runs, double alpha);
+
+/// Holm–Bonferroni adjusted p-values of `p` (same order): p_adj(k) = max_{j<=k} min(1,
+/// (m − j)·p_(j)) over the ascending order p_(0) <= p_(1) <= ... of m values.
+std::vector<double> holm_adjust(const std::vector<double>& p);
+
+}  // namespace beadpack::stats
