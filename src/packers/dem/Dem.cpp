@@ -1,14 +1,203 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
+//
+// The dem packer: pours the scene's beads into the vessel in layers and lets them settle
+// under gravity with the soft-sphere DEM of DemSolver (the paper's section 3: Kennedy et al.,
+// spring–dashpot–slider contacts, rolling friction after Zhou et al. 2002,
+// doi:10.1016/S0032-5910(01)00520-4, half-step leap-frog, zoning + neighbour lists).
 #include "packers/dem/Dem.hpp"
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
 #include "core/Errors.hpp"
+#include "packers/dem/DemModel.hpp"
+#include "packers/dem/DemSolver.hpp"
+#include "packers/dem/Insertion.hpp"
+#include "scene/Population.hpp"
 
 namespace beadpack {
 
-// Placeholder until the dem packer lands (its issue): the command line reports it as not built.
-RunResult run_dem(const Scene&, std::uint64_t, Progress&) {
-  throw InputError("method 'dem' is not built yet in this version of beadpack");
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// A bead's centre outside the vessel: through a wall, or thrown far above the insertion slab.
+bool outside(const Container& c, const Vec3& x, double ceiling) {
+  if (!x.allFinite() || x.z() < 0.0 || x.z() > ceiling) return true;
+  if (c.is_cylinder()) return x.x() * x.x() + x.y() * x.y() > c.radius() * c.radius();
+  for (int a = 0; a < 2; ++a) {
+    if (!c.periodic[static_cast<std::size_t>(a)] && (x[a] < 0.0 || x[a] > c.size[a])) return true;
+  }
+  return false;
+}
+
+// The method's own packing fraction: solid volume over the vessel volume up to the fill
+// height, the mean top (z + r) of the beads within one largest diameter of the highest top
+// (the paper's "average z position for particles in the top layer").
+double own_packing_fraction(const Packing& p) {
+  if (p.size() == 0) return 0.0;
+  double highest = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) highest = std::max(highest, p.x[i].z() + p.r[i]);
+  const double band = 2.0 * p.max_radius();
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double top = p.x[i].z() + p.r[i];
+    if (top >= highest - band) {
+      sum += top;
+      ++n;
+    }
+  }
+  const double fill = sum / static_cast<double>(n);
+  return p.solid_volume() / p.container.volume_below(fill);
+}
+
+}  // namespace
+
+RunResult run_dem(const Scene& scene, std::uint64_t seed, Progress& progress) {
+  const auto t0 = Clock::now();
+  dem::check_scene_for_dem(scene);
+  const dem::ContactModel model = dem::make_contact_model(*scene.material);
+  const dem::TimeStep ts = dem::derive_time_step(scene, model);
+  const std::size_t count = planned_count(scene);
+  const Population population = draw_population(scene, seed, count);
+  const auto [d_lo, d_hi] = std::minmax_element(population.diameter.begin(), population.diameter.end());
+
+  dem::SolverConfig config;
+  config.model = model;
+  config.container = scene.container;
+  config.gravity = Vec3(0.0, 0.0, -scene.dem.gravity);
+  config.dt = ts.dt;
+  config.skin = scene.dem.skin * (*d_lo);
+  config.r_min = 0.5 * (*d_lo);
+  config.r_max = 0.5 * (*d_hi);
+  dem::DemSolver solver(config);
+  solver.reserve(count);
+  dem::LayerInserter inserter(scene, seed, population);
+  dem::DemState& state = solver.state();
+
+  const DemSettings& settings = scene.dem;
+  const double ceiling = scene.container.top() + 2.0 * scene.largest_diameter();
+  // Checks (insertion, settling, lost beads) every 1/20 of the settle window: frequent enough
+  // that the settle time is resolved to 5 %, rare enough to cost nothing.
+  const auto chunk = std::max<std::int64_t>(
+      1, std::min<std::int64_t>(1000, std::llround(settings.settle_window / 20.0 / ts.dt)));
+  const double chunk_time = static_cast<double>(chunk) * ts.dt;
+
+  double particle_steps = 0.0;
+  std::int64_t rebuilds = 0;
+  double stalled = 0.0;
+  double settle_time = -1.0;
+  auto last_report = Clock::now();
+  if (inserter.insert_layer(solver, state.insertion) == 0) {
+    throw RunError("dem: no bead fits into the insertion slab of the vessel");
+  }
+  for (;;) {
+    solver.advance(chunk);
+    particle_steps += static_cast<double>(chunk) * static_cast<double>(state.particles.size());
+    const dem::StepFigures figures = solver.take_step_figures();
+    rebuilds += figures.rebuilds;
+    const dem::Particles& p = state.particles;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (outside(scene.container, p.x[i], ceiling)) {
+        throw RunError("dem: bead " + std::to_string(i + 1) + " left the vessel at t = " +
+                       format_value(state.clock.time) + " s (z = " + format_value(p.x[i].z()) +
+                       " m); dem.dt_factor = " + format_value(settings.dt_factor) +
+                       " may be too large for this scene");
+      }
+    }
+    const bool calm = figures.max_speed < settings.settle_speed;
+    if (!inserter.done(state.insertion)) {
+      if (inserter.slab_clear(p)) {
+        stalled = 0.0;
+        if (inserter.insert_layer(solver, state.insertion) == 0) {
+          throw RunError("dem: no bead fits into the insertion slab of the vessel");
+        }
+      } else if (calm) {
+        stalled += chunk_time;
+        if (stalled >= settings.settle_window) {
+          throw RunError("dem: the bed has reached the insertion slab (z > " +
+                         format_value(inserter.slab_bottom()) + " m) with " +
+                         std::to_string(state.insertion.next) + " of " + std::to_string(count) +
+                         " beads in: container.height is too small for this count");
+        }
+      }
+    } else {
+      state.calm_time = calm ? state.calm_time + chunk_time : 0.0;
+      if (state.calm_time >= settings.settle_window) {
+        settle_time = state.clock.time;
+        break;
+      }
+    }
+    if (state.clock.time >= settings.max_time) {
+      throw RunError("dem: not settled after dem.max_time = " + format_value(settings.max_time) +
+                     " s of simulated time (" + std::to_string(state.insertion.next) + " of " +
+                     std::to_string(count) + " beads in, max speed " +
+                     format_value(figures.max_speed) + " m/s, dem.settle_speed = " +
+                     format_value(settings.settle_speed) + " m/s)");
+    }
+    if (std::chrono::duration<double>(Clock::now() - last_report).count() >= 0.25) {
+      last_report = Clock::now();
+      const double wall = seconds_since(t0);
+      ProgressState ps;
+      const bool inserting = !inserter.done(state.insertion);
+      ps.phase = inserting ? "inserting" : "settling";
+      ps.done = static_cast<double>(state.insertion.next);
+      ps.total = static_cast<double>(count);
+      ps.unit = "particles";
+      ps.simulated_time = state.clock.time;
+      ps.max_speed = figures.max_speed;
+      ps.rate = particle_steps / wall;
+      ps.rate_unit = "particle-steps/s";
+      // While pouring: the wall time per bead so far, for the beads still to come; while
+      // settling: the calm window still to run at the current simulated-time rate.
+      ps.eta_s = inserting ? wall * (ps.total - ps.done) / std::max(1.0, ps.done)
+                           : (settings.settle_window - state.calm_time) / (state.clock.time / wall);
+      progress.update(ps);
+    }
+  }
+  progress.finish();
+
+  RunResult result;
+  Packing& packing = result.packing;
+  packing.container = scene.container;
+  for (const auto& s : scene.species) packing.species_names.push_back(s.name);
+  const dem::Particles& p = state.particles;
+  packing.reserve(p.size());
+  const Domain domain = Domain::of(scene.container);
+  for (std::size_t i = 0; i < p.size(); ++i) packing.add(domain.wrap(p.x[i]), p.r[i], p.species[i]);
+
+  RunInfo& info = result.info;
+  info.method = "dem";
+  info.wall_s = seconds_since(t0);
+  info.packing_fraction = own_packing_fraction(packing);
+  const auto [max_rel, mean_rel] = solver.overlap_figures();
+  info.max_overlap_rel = max_rel;
+  info.particles_lost = 0;
+  info.set("steps", state.clock.steps);
+  info.set("dt", ts.dt);
+  info.set("particle_steps_per_s", particle_steps / info.wall_s);
+  info.set("max_overlap_rel", max_rel);
+  info.set("mean_overlap_rel", mean_rel);
+  info.set("kinetic_energy", solver.kinetic_energy());
+  info.set("particles_lost", std::int64_t{0});
+  info.set("simulated_time", state.clock.time);
+  info.set("settle_time", settle_time);
+  info.set("contact_duration", ts.contact_duration);
+  info.set("contact_duration_pair", ts.limiting);
+  info.set("impact_speed", ts.impact_speed);
+  info.set("dt_factor_limit", ts.stable_factor);
+  info.set("layers", static_cast<std::int64_t>(state.insertion.layer));
+  info.set("neighbor_rebuilds", rebuilds);
+  info.set("contacts", static_cast<std::int64_t>(solver.contact_count()));
+  return result;
 }
 
 }  // namespace beadpack

@@ -1,0 +1,162 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Contact laws of the soft-sphere DEM, one small evaluator per role (normal, tangential,
+// rolling), combined in one templated kernel (DemSolver.cpp).
+//
+//   Normal, Hertz:  F = K δ^{3/2} + η √(m* K) δ^{1/4} δ̇,  K = 4/3 Y* √R*   (Tsuji et al. 1992,
+//                   Powder Technol. 71:239, doi:10.1016/0032-5910(92)88030-L: damping ∝ δ^{1/4}
+//                   makes the restitution independent of the impact speed). η is found from e
+//                   by solving the dimensionless impact exactly (hertz_damping_for), so a binary
+//                   collision returns exactly e (LIGGGHTS' closed form η = −√5·β(e) is the
+//                   linear-spring mapping and returns a slightly different e).
+//   Normal, linear: F = k δ + 2ξ √(k m*) δ̇, ξ = −ln e / √(π² + ln² e): exactly e.
+//   Tangential:     spring with history s (Cundall & Strack 1979, doi:10.1680/geot.1979.29.1.47),
+//                   Mindlin stiffness k_t = 8 G* √(R* δ) (Hertz) or 2/7 k (linear), damping with
+//                   the same damping ratio as the normal law, Coulomb slider |F_t| ≤ μ F_n.
+//   Rolling:        model A of Ai et al. 2011 (Powder Technol. 206:269,
+//                   doi:10.1016/j.powtec.2010.09.030), Zhou et al. 1999/2002: a constant
+//                   torque μ_r R* F_n against the relative rolling spin ω_i − ω_j (its part in the
+//                   tangent plane), limited so it never reverses that spin within one step.
+//                   This is LIGGGHTS' `rolling_friction cdt` with `coefficientRollingFriction`
+//                   = μ_r (LIGGGHTS uses the elastic part k_n δ of F_n and the same R*).
+//
+// The forces are evaluated with the contact normal n pointing from particle i to the other
+// body; "on i" means the force acting on particle i.
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include "core/Vec3.hpp"
+
+namespace beadpack::dem {
+
+/// Contact state shared by the laws: overlap and the effective mass and radius of the pair.
+struct ContactGeometry {
+  double overlap;        ///< δ > 0, m
+  double overlap_rate;   ///< δ̇ (> 0 approaching), m/s
+  double m_eff;          ///< m* = m_i m_j / (m_i + m_j) (m for a wall), kg
+  double r_eff;          ///< R* = r_i r_j / (r_i + r_j) (r for a wall), m
+};
+
+/// What a normal law returns: the force magnitude (repulsive > 0) and the tangential spring
+/// and dashpot constants the tangential law uses at this overlap.
+struct NormalResult {
+  double force;     ///< N, along −n on i; may be slightly negative at the end of a damped contact
+  double k_t;       ///< N/m
+  double gamma_t;   ///< N s/m
+};
+
+/// Hertz normal law with speed-independent restitution.
+struct HertzNormal {
+  struct Params {
+    double y_eff;       ///< Y* = E / (2 (1 − ν²)) for two bodies of one material, Pa
+    double g_eff;       ///< G* = E / (4 (2 − ν)(1 + ν)), Pa
+    double eta;         ///< dimensionless damping giving the restitution (hertz_damping_for)
+  };
+  Params p;
+
+  NormalResult evaluate(const ContactGeometry& c) const {
+    const double a = std::sqrt(c.r_eff * c.overlap);      // contact radius, m
+    const double k_n = 4.0 / 3.0 * p.y_eff * a;           // secant stiffness, N/m
+    // η √(m* K) δ^{1/4} = η √(m* · 4/3 Y* √(R* δ)) = η √(m* k_n).
+    const double gamma_n = p.eta * std::sqrt(c.m_eff * k_n);
+    const double k_t = 8.0 * p.g_eff * a;
+    // Same damping ratio for the tangential spring: γ ∝ √(m k) (the tangent stiffness of
+    // the normal spring is 3/2 k_n).
+    const double gamma_t = gamma_n * std::sqrt(k_t / (1.5 * k_n));
+    return {k_n * c.overlap + gamma_n * c.overlap_rate, k_t, gamma_t};
+  }
+};
+
+/// Linear spring–dashpot normal law.
+struct LinearNormal {
+  struct Params {
+    double k_n;   ///< N/m
+    double xi;    ///< damping ratio ξ from the restitution
+  };
+  Params p;
+
+  NormalResult evaluate(const ContactGeometry& c) const {
+    const double gamma_n = 2.0 * p.xi * std::sqrt(p.k_n * c.m_eff);
+    // k_t = 2/7 k_n makes the tangential oscillation (with rotation) as fast as the normal
+    // one (the classic choice, LAMMPS gran/hooke/history's default).
+    constexpr double kt_ratio = 2.0 / 7.0;
+    return {p.k_n * c.overlap + gamma_n * c.overlap_rate, kt_ratio * p.k_n,
+            gamma_n * std::sqrt(kt_ratio)};
+  }
+};
+
+/// Tangential spring with history and a Coulomb slider.
+struct TangentialSpring {
+  struct Params {
+    double mu;  ///< Coulomb coefficient of this contact kind (particle or wall)
+  };
+  Params p;
+
+  /// Updates the spring `shear` (m, kept in the tangent plane) by the tangential slip
+  /// velocity `v_t` over `dt`, and returns the tangential force on i (N).
+  Vec3 evaluate(Vec3& shear, const Vec3& n, const Vec3& v_t, const NormalResult& nr,
+                double dt) const {
+    // Rotate the stored spring into the current tangent plane, keeping its length, so that a
+    // rotating contact carries its history (LIGGGHTS tangential_history does the same).
+    const double old2 = shear.squaredNorm();
+    shear -= n * n.dot(shear);
+    const double new2 = shear.squaredNorm();
+    if (new2 > 0.0) shear *= std::sqrt(old2 / new2);
+    shear += v_t * dt;
+    Vec3 f = -nr.k_t * shear - nr.gamma_t * v_t;
+    const double limit = p.mu * std::max(nr.force, 0.0);
+    const double f2 = f.squaredNorm();
+    if (f2 > limit * limit) {
+      // Sliding: the force sits on the Coulomb cone and the spring is reset to what gives it,
+      // so that the next step starts from the slider's force (LAMMPS gran/hertz/history).
+      f *= limit / std::sqrt(f2);
+      shear = -(f + nr.gamma_t * v_t) / nr.k_t;
+    }
+    return f;
+  }
+};
+
+/// Rolling resistance, model A (constant directional torque), limited not to reverse spin.
+struct RollingModelA {
+  struct Params {
+    double mu_r;  ///< rolling friction coefficient (LIGGGHTS cdt coefficientRollingFriction)
+  };
+  Params p;
+
+  /// Torque on i (N m); the other body gets its negative. `w_rel` = ω_i − ω_j (rad/s);
+  /// `inv_inertia_sum` = 1/I_i + 1/I_j (1/(kg m²), 1/I_i for a wall).
+  Vec3 evaluate(const Vec3& n, const Vec3& w_rel, double r_eff, double normal_force,
+                double inv_inertia_sum, double dt) const {
+    const Vec3 w_roll = w_rel - n * n.dot(w_rel);  // torsion is not resisted (model A)
+    const double w = w_roll.norm();
+    if (w <= 0.0) return Vec3::Zero();
+    const double torque = p.mu_r * r_eff * std::max(normal_force, 0.0);
+    // The torque changes ω_i − ω_j by torque · dt · (1/I_i + 1/I_j) per step: never more than
+    // the spin itself, so the resistance stops a rolling sphere instead of reversing it.
+    const double cap = w / (dt * inv_inertia_sum);
+    return w_roll * (-std::min(torque, cap) / w);
+  }
+};
+
+/// η of HertzNormal that makes a binary collision return restitution `e` ∈ (0, 1]: the root of
+/// e(η) = e, where e(η) comes from the dimensionless impact x'' = −x^{3/2} − η x^{1/4} x',
+/// x(0) = 0, x'(0) = 1 (all Hertz impacts with this damping scale onto it).
+double hertz_damping_for(double restitution);
+
+/// The dimensionless impact above: its restitution and duration (in units of
+/// (m*/K)^{2/5} v^{−1/5}, s).
+struct HertzImpact {
+  double restitution;
+  double duration;
+};
+HertzImpact hertz_impact(double eta);
+
+/// ξ of LinearNormal for restitution e ∈ (0, 1]: −ln e / √(π² + ln² e).
+double linear_damping_ratio(double restitution);
+
+}  // namespace beadpack::dem

@@ -1,0 +1,131 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+//
+// Contact model, time step and stability limit of the dem packer. Hertz contact duration:
+// Johnson, Contact Mechanics (1985) §11.4, t_c = 3.218 (m*/K)^{2/5} v^{−1/5} undamped.
+#include "packers/dem/DemModel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/Errors.hpp"
+
+namespace beadpack::dem {
+
+ContactModel make_contact_model(const Material& material) {
+  if (material.cohesion != 0.0) {
+    throw InputError("material.cohesion = " + format_value(material.cohesion) +
+                     ": cohesion is not modelled by dem (only 0 is allowed)");
+  }
+  ContactModel m;
+  m.normal = material.normal_model;
+  m.friction = material.friction;
+  m.wall_friction = material.wall_friction;
+  m.rolling_friction = material.rolling_friction;
+  m.restitution = material.restitution;
+  m.poisson_ratio = material.poisson_ratio;
+  const double nu = material.poisson_ratio;
+  // Two bodies of one material (beads and walls alike).
+  m.hertz.y_eff = material.youngs_modulus / (2.0 * (1.0 - nu * nu));
+  m.hertz.g_eff = material.youngs_modulus / (4.0 * (2.0 - nu) * (1.0 + nu));
+  m.hertz.eta = material.normal_model == Material::NormalModel::Hertz
+                    ? hertz_damping_for(material.restitution)
+                    : 0.0;
+  m.linear.k_n = material.stiffness;
+  m.linear.xi = linear_damping_ratio(material.restitution);
+  return m;
+}
+
+double contact_duration(const ContactModel& model, double m_eff, double r_eff, double speed) {
+  if (model.normal == Material::NormalModel::Linear) {
+    const double omega = std::sqrt(model.linear.k_n / m_eff);
+    return std::numbers::pi / (omega * std::sqrt(1.0 - model.linear.xi * model.linear.xi));
+  }
+  const double k = 4.0 / 3.0 * model.hertz.y_eff * std::sqrt(r_eff);
+  const double tau = hertz_impact(model.hertz.eta).duration;
+  return tau * std::pow(m_eff / k, 0.4) * std::pow(speed, -0.2);
+}
+
+double stable_dt_factor(const ContactModel& model) {
+  const double xi = linear_damping_ratio(model.restitution);
+  const double damped_bound = 2.0 * (std::sqrt(1.0 + xi * xi) - xi);
+  // ω of each mode and the contact duration, in units where m* = 1 and (linear) k = 1 or
+  // (Hertz) K = v = 1, so their product is the dimensionless ω t_c.
+  double omega_normal = 1.0;
+  double kt_over_kn = 2.0 / 7.0;
+  double duration = std::numbers::pi / std::sqrt(1.0 - xi * xi);
+  if (model.normal == Material::NormalModel::Hertz) {
+    const double peak = std::pow(1.25, 0.4);           // undamped peak overlap
+    omega_normal = std::sqrt(1.5 * std::sqrt(peak));   // tangent stiffness 3/2 K δ^{1/2}
+    const double nu = model.poisson_ratio;
+    kt_over_kn = 2.0 * (1.0 - nu) / (2.0 - nu);        // Mindlin 8G*a over 2Y*a
+    duration = hertz_impact(model.hertz.eta).duration;
+  }
+  // Tangential slip moves the bead and spins it: effective mass 2/7 m for a solid sphere.
+  const double omega_tangential = omega_normal * std::sqrt(3.5 * kt_over_kn);
+  const double omega_max =
+      std::sqrt(2.0) * (model.tangential() ? std::max(omega_normal, omega_tangential) : omega_normal);
+  return damped_bound / (omega_max * duration);
+}
+
+TimeStep derive_time_step(const Scene& scene, const ContactModel& model) {
+  TimeStep ts;
+  const DemSettings& d = scene.dem;
+  const double vz = d.insert_speed + d.insert_speed_spread;
+  ts.impact_speed = std::sqrt(vz * vz + 2.0 * d.insert_speed_spread * d.insert_speed_spread +
+                              2.0 * d.gravity * scene.container.top());
+  ts.contact_duration = std::numeric_limits<double>::infinity();
+  const auto consider = [&](double m_eff, double r_eff, const std::string& what) {
+    const double t = contact_duration(model, m_eff, r_eff, ts.impact_speed);
+    if (t < ts.contact_duration) {
+      ts.contact_duration = t;
+      ts.limiting = what;
+    }
+  };
+  const std::size_t ns = scene.species.size();
+  for (std::size_t a = 0; a < ns; ++a) {
+    const double ra = 0.5 * scene.species[a].diameter.smallest();
+    const double ma = scene.species[a].density * 4.0 / 3.0 * std::numbers::pi * ra * ra * ra;
+    consider(ma, ra, scene.species[a].name + "-wall");
+    for (std::size_t b = a; b < ns; ++b) {
+      const double rb = 0.5 * scene.species[b].diameter.smallest();
+      const double mb = scene.species[b].density * 4.0 / 3.0 * std::numbers::pi * rb * rb * rb;
+      consider(ma * mb / (ma + mb), ra * rb / (ra + rb),
+               scene.species[a].name + "-" + scene.species[b].name);
+    }
+  }
+  ts.stable_factor = stable_dt_factor(model);
+  if (d.dt_factor > ts.stable_factor && !d.allow_unstable) {
+    throw InputError("dem.dt_factor = " + format_value(d.dt_factor) +
+                     " is above the stable limit " + format_value(ts.stable_factor) +
+                     " for this material (leap-frog needs ω_max·dt < 2; contact duration " +
+                     format_value(ts.contact_duration) + " s, " + ts.limiting +
+                     "): use dem.dt_factor <= " + format_value(ts.stable_factor) +
+                     " or set dem.allow_unstable = true");
+  }
+  ts.dt = d.dt_factor * ts.contact_duration;
+  return ts;
+}
+
+void check_scene_for_dem(const Scene& scene) {
+  if (!scene.material) {
+    throw InputError("method dem needs a [material] table (normal_model, youngs_modulus or "
+                     "stiffness, restitution, friction, ...): scene '" + scene.name +
+                     "' has none");
+  }
+  if (scene.material->cohesion != 0.0) {
+    throw InputError("material.cohesion = " + format_value(scene.material->cohesion) +
+                     ": cohesion is not modelled by dem (only 0 is allowed)");
+  }
+  if (!scene.container.is_cylinder() && scene.container.periodic[2]) {
+    throw InputError("container.periodic: z cannot be periodic for dem (gravity acts along -z)");
+  }
+  if (!(scene.dem.gravity > 0.0)) {
+    throw InputError("dem.gravity = " + format_value(scene.dem.gravity) +
+                     ": dem pours beads under gravity, it must be > 0");
+  }
+}
+
+}  // namespace beadpack::dem

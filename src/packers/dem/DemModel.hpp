@@ -1,0 +1,66 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The resolved constants of one dem run: contact laws from [material], the time step from the
+// shortest contact duration (see TimeStep in DemModel.cpp), and the checks that refuse what
+// dem does not model.
+
+#include <string>
+
+#include "packers/dem/ContactLaws.hpp"
+#include "scene/Scene.hpp"
+
+namespace beadpack::dem {
+
+/// The contact laws of a run, with their precomputed parameters.
+struct ContactModel {
+  Material::NormalModel normal = Material::NormalModel::Hertz;
+  HertzNormal::Params hertz{};
+  LinearNormal::Params linear{};
+  double friction = 0.0;          ///< μ, particle–particle
+  double wall_friction = 0.0;     ///< μ, particle–wall
+  double rolling_friction = 0.0;  ///< μ_r
+  double restitution = 1.0;
+  double poisson_ratio = 0.3;
+
+  bool tangential() const { return friction > 0.0 || wall_friction > 0.0; }
+  bool rolling() const { return rolling_friction > 0.0; }
+};
+
+/// Contact laws for `material` (assumed validated by the scene). Throws InputError for
+/// cohesion ≠ 0, which dem does not model.
+ContactModel make_contact_model(const Material& material);
+
+/// Duration of a head-on impact at relative speed `speed` (m/s) between bodies of effective
+/// mass `m_eff` (kg) and radius `r_eff` (m), damping included, s.
+double contact_duration(const ContactModel& model, double m_eff, double r_eff, double speed);
+
+/// The largest stable dt_factor for the model: leap-frog is stable while ω_max·dt stays below
+/// 2(√(1+ξ²) − ξ) for the stiffest mode ω_max, taken as the tangential-with-rotation or
+/// normal mode at the peak overlap of the design impact (the stiffer), times √2 for a bead
+/// squeezed between two contacts.
+double stable_dt_factor(const ContactModel& model);
+
+/// The time step of a scene and how it was found.
+struct TimeStep {
+  double dt = 0.0;                ///< s
+  double contact_duration = 0.0;  ///< shortest over species pairs and walls, s
+  double impact_speed = 0.0;      ///< design impact speed (see derive_time_step), m/s
+  double stable_factor = 0.0;     ///< stable_dt_factor
+  std::string limiting;           ///< which contact is the shortest, e.g. "S-S", "S-wall"
+};
+
+/// dt = dem.dt_factor × the shortest contact duration over all species pairs and walls, each
+/// species at its smallest diameter (lightest, shortest contact). Hertz contacts are timed at
+/// the design impact speed: a bead inserted at the top of the vessel (insert speed plus
+/// spread on each component) falling freely to the base. Throws InputError naming
+/// dem.dt_factor and the limit when dt_factor exceeds stable_dt_factor and
+/// dem.allow_unstable is false.
+TimeStep derive_time_step(const Scene& scene, const ContactModel& model);
+
+/// Everything that makes a scene unrunnable by dem: no [material], cohesion, a periodic z
+/// axis. Throws InputError naming the key.
+void check_scene_for_dem(const Scene& scene);
+
+}  // namespace beadpack::dem

@@ -1,0 +1,368 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+//
+// The dem integrator and its specialised force kernel (see DemSolver.hpp). Leap-frog:
+// Allen & Tildesley, Computer Simulation of Liquids (1987) §3.2; DEM force loop after
+// Cundall & Strack 1979 (doi:10.1680/geot.1979.29.1.47).
+#include "packers/dem/DemSolver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <numbers>
+#include <stdexcept>
+#include <utility>
+
+#include "packers/dem/ContactLaws.hpp"
+#include "packers/dem/Walls.hpp"
+
+namespace beadpack::dem {
+
+namespace {
+
+template <class Normal>
+Normal make_normal(const ContactModel& m) {
+  if constexpr (std::is_same_v<Normal, HertzNormal>) {
+    return HertzNormal{m.hertz};
+  } else {
+    return LinearNormal{m.linear};
+  }
+}
+
+template <class Walls>
+Walls make_walls(const Container& c) {
+  if constexpr (std::is_same_v<Walls, CylinderWalls>) {
+    return CylinderWalls{c.radius()};
+  } else {
+    return BoxWalls{c.size, c.periodic[0], c.periodic[1]};
+  }
+}
+
+}  // namespace
+
+template <class Normal, bool Tangential, bool Rolling, class Walls, bool Periodic>
+struct Kernel {
+  static void advance(DemSolver& s, std::int64_t steps) {
+    const ContactModel& model = s.m_config.model;
+    const Normal normal = make_normal<Normal>(model);
+    const TangentialSpring tangential{{model.friction}};
+    const TangentialSpring tangential_wall{{model.wall_friction}};
+    const RollingModelA rolling{{model.rolling_friction}};
+    const Walls walls = make_walls<Walls>(s.m_config.container);
+    const Domain domain = s.m_domain;
+    const double dt = s.m_config.dt;
+    const Vec3 gravity = s.m_config.gravity;
+    const double half_skin = 0.5 * s.m_config.skin;
+    const double rebuild_disp2 = half_skin * half_skin;
+    const std::ptrdiff_t parallel_threshold = s.m_config.parallel_min_particles;
+    Particles& P = s.m_state.particles;
+    ContactHistory& H = s.m_state.history;
+    constexpr int slots = Walls::count;
+
+    for (std::int64_t step = 0; step < steps; ++step) {
+      if (s.m_needs_rebuild || s.m_rebuild_every_step) {
+        s.rebuild();
+        ++s.m_figures.rebuilds;
+      }
+      const auto n = static_cast<std::ptrdiff_t>(P.size());
+      const Vec3* x = P.x.data();
+      const Vec3* v = P.v.data();
+      const Vec3* w = P.w.data();
+      const double* r = P.r.data();
+      const double* inv_m = P.inv_mass.data();
+      const double* inv_i = P.inv_inertia.data();
+      const std::uint32_t* off = H.list.offsets.data();
+      const std::uint32_t* nb = H.list.neighbors.data();
+      Vec3* shear = H.pair_shear.data();
+      Vec3* pf = s.m_pair_force.data();
+      Vec3* pc = s.m_pair_cross.data();
+      Vec3* pr = s.m_pair_roll.data();
+
+      // 1. Pair forces, each pair once, into its own list slot.
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+      for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+        const auto i = static_cast<std::size_t>(ii);
+        const Vec3 xi = x[i];
+        const double ri = r[i];
+        for (std::uint32_t p = off[i]; p < off[i + 1]; ++p) {
+          const std::uint32_t j = nb[p];
+          Vec3 d = x[j] - xi;
+          if constexpr (Periodic) d = domain.minimum_image(d);
+          const double rsum = ri + r[j];
+          const double dist2 = d.squaredNorm();
+          if (dist2 >= rsum * rsum) {
+            pf[p].setZero();
+            if constexpr (Tangential) {
+              pc[p].setZero();
+              shear[p].setZero();  // the contact has ended: its spring is gone
+            }
+            if constexpr (Rolling) pr[p].setZero();
+            continue;
+          }
+          const double dist = std::sqrt(dist2);
+          const Vec3 nrm = d / dist;
+          const Vec3 v_rel = v[i] - v[j] + (ri * w[i] + r[j] * w[j]).cross(nrm);
+          const double rate = v_rel.dot(nrm);
+          const ContactGeometry geo{rsum - dist, rate, 1.0 / (inv_m[i] + inv_m[j]), ri * r[j] / rsum};
+          const NormalResult nr = normal.evaluate(geo);
+          Vec3 f = -nr.force * nrm;
+          if constexpr (Tangential) {
+            const Vec3 v_t = v_rel - rate * nrm;
+            const Vec3 ft = tangential.evaluate(shear[p], nrm, v_t, nr, dt);
+            f += ft;
+            pc[p] = nrm.cross(ft);
+          }
+          if constexpr (Rolling) {
+            pr[p] = rolling.evaluate(nrm, w[i] - w[j], geo.r_eff, nr.force, inv_i[i] + inv_i[j], dt);
+          }
+          pf[p] = f;
+        }
+      }
+
+      // 2. Each particle sums its slots in list order (fixed: thread-count independent), adds
+      //    its wall contacts and gravity, and takes the leap-frog step.
+      const std::uint32_t* roff = s.m_rev_offsets.data();
+      const std::uint32_t* rent = s.m_rev_entries.data();
+      Vec3* xw = P.x.data();
+      Vec3* vw = P.v.data();
+      Vec3* ww = P.w.data();
+      Vec3* wall_shear = H.wall_shear.data();
+      const Vec3* x0 = H.x_at_build.data();
+      double vmax2 = 0.0;
+      double disp2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : vmax2, disp2) if (n >= parallel_threshold)
+      for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+        const auto i = static_cast<std::size_t>(ii);
+        Vec3 f = Vec3::Zero();
+        Vec3 cross_sum = Vec3::Zero();
+        Vec3 torque = Vec3::Zero();
+        for (std::uint32_t p = off[i]; p < off[i + 1]; ++p) {
+          f += pf[p];
+          if constexpr (Tangential) cross_sum += pc[p];
+          if constexpr (Rolling) torque += pr[p];
+        }
+        for (std::uint32_t k = roff[i]; k < roff[i + 1]; ++k) {
+          const std::uint32_t p = rent[k];
+          f -= pf[p];
+          if constexpr (Tangential) cross_sum += pc[p];
+          if constexpr (Rolling) torque -= pr[p];
+        }
+        const double ri = r[i];
+        const Vec3 xi = xw[i];
+        const Vec3 vi = vw[i];
+        const Vec3 wi = ww[i];
+        const double mi = 1.0 / inv_m[i];
+        unsigned touched = 0;
+        walls.for_each_contact(xi, ri, [&](int slot, const Vec3& nrm, double overlap) {
+          touched |= 1u << slot;
+          const Vec3 v_c = vi + (ri * wi).cross(nrm);
+          const double rate = v_c.dot(nrm);
+          const NormalResult nr = normal.evaluate({overlap, rate, mi, ri});
+          f -= nr.force * nrm;
+          if constexpr (Tangential) {
+            const Vec3 v_t = v_c - rate * nrm;
+            Vec3& sh = wall_shear[i * slots + static_cast<std::size_t>(slot)];
+            const Vec3 ft = tangential_wall.evaluate(sh, nrm, v_t, nr, dt);
+            f += ft;
+            cross_sum += nrm.cross(ft);
+          }
+          if constexpr (Rolling) torque += rolling.evaluate(nrm, wi, ri, nr.force, inv_i[i], dt);
+        });
+        if constexpr (Tangential) {
+          // A wall spring whose contact has ended is gone.
+          for (int slot = 0; slot < slots; ++slot) {
+            if (!((touched >> slot) & 1u)) wall_shear[i * slots + static_cast<std::size_t>(slot)].setZero();
+          }
+        } else {
+          (void)touched;
+        }
+        const Vec3 v_new = vi + (f * inv_m[i] + gravity) * dt;
+        const Vec3 x_new = xi + v_new * dt;
+        vw[i] = v_new;
+        xw[i] = x_new;
+        if constexpr (Tangential || Rolling) {
+          ww[i] = wi + (ri * cross_sum + torque) * (inv_i[i] * dt);
+        }
+        vmax2 = std::max(vmax2, v_new.squaredNorm());
+        disp2 = std::max(disp2, (x_new - x0[i]).squaredNorm());
+      }
+      s.m_state.clock.time += dt;
+      ++s.m_state.clock.steps;
+      s.m_figures.max_speed = std::max(s.m_figures.max_speed, std::sqrt(vmax2));
+      if (disp2 > rebuild_disp2) s.m_needs_rebuild = true;
+    }
+  }
+};
+
+namespace {
+
+using AdvanceFn = void (*)(DemSolver&, std::int64_t);
+
+template <class N, bool T, bool R>
+AdvanceFn pick_walls(const Container& c) {
+  if (c.is_cylinder()) return &Kernel<N, T, R, CylinderWalls, false>::advance;
+  if (c.periodic[0] || c.periodic[1]) return &Kernel<N, T, R, BoxWalls, true>::advance;
+  return &Kernel<N, T, R, BoxWalls, false>::advance;
+}
+
+template <class N, bool T>
+AdvanceFn pick_rolling(const ContactModel& m, const Container& c) {
+  return m.rolling() ? pick_walls<N, T, true>(c) : pick_walls<N, T, false>(c);
+}
+
+template <class N>
+AdvanceFn pick_tangential(const ContactModel& m, const Container& c) {
+  return m.tangential() ? pick_rolling<N, true>(m, c) : pick_rolling<N, false>(m, c);
+}
+
+// The one dispatch point: the kernel for this run's physics, chosen once.
+AdvanceFn pick_kernel(const ContactModel& m, const Container& c) {
+  return m.normal == Material::NormalModel::Hertz ? pick_tangential<HertzNormal>(m, c)
+                                                  : pick_tangential<LinearNormal>(m, c);
+}
+
+}  // namespace
+
+DemSolver::DemSolver(const SolverConfig& config)
+    : m_config(config),
+      m_builder(Domain::of(config.container), config.r_min, config.r_max, config.skin),
+      m_domain(Domain::of(config.container)) {
+  if (!(config.dt > 0.0) || !(config.skin > 0.0)) {
+    throw std::invalid_argument("DemSolver: dt and skin must be > 0");
+  }
+  m_periodic = m_domain.periodic[0] || m_domain.periodic[1] || m_domain.periodic[2];
+  m_state.history.wall_slots =
+      config.container.is_cylinder() ? CylinderWalls::count : BoxWalls::count;
+  m_advance = pick_kernel(config.model, config.container);
+}
+
+void DemSolver::reserve(std::size_t n) {
+  Particles& p = m_state.particles;
+  p.x.reserve(n);
+  p.v.reserve(n);
+  p.w.reserve(n);
+  p.r.reserve(n);
+  p.inv_mass.reserve(n);
+  p.inv_inertia.reserve(n);
+  p.species.reserve(n);
+  m_state.history.x_at_build.reserve(n);
+  m_state.history.wall_shear.reserve(n * static_cast<std::size_t>(m_state.history.wall_slots));
+  m_rev_offsets.reserve(n + 1);
+}
+
+void DemSolver::add(const Vec3& x, const Vec3& v, double r, double density,
+                    std::uint16_t species, const Vec3& w) {
+  if (r < m_config.r_min * (1.0 - 1e-12) || r > m_config.r_max * (1.0 + 1e-12)) {
+    throw std::invalid_argument("DemSolver::add: radius outside [r_min, r_max]");
+  }
+  Particles& p = m_state.particles;
+  const double mass = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  p.x.push_back(x);
+  p.v.push_back(v);
+  p.w.push_back(w);
+  p.r.push_back(r);
+  p.inv_mass.push_back(1.0 / mass);
+  p.inv_inertia.push_back(1.0 / (0.4 * mass * r * r));
+  p.species.push_back(species);
+  m_needs_rebuild = true;
+}
+
+void DemSolver::advance(std::int64_t steps) { m_advance(*this, steps); }
+
+StepFigures DemSolver::take_step_figures() { return std::exchange(m_figures, StepFigures{}); }
+
+void DemSolver::rebuild() {
+  Particles& P = m_state.particles;
+  ContactHistory& H = m_state.history;
+  const std::size_t n = P.size();
+  if (m_periodic) {
+    for (auto& x : P.x) x = m_domain.wrap(x);
+  }
+  std::swap(H.list, m_old_list);
+  std::swap(H.pair_shear, m_old_shear);
+  m_builder.build(P.x, P.r, NeighborList::Kind::Half, H.list);
+
+  // Hand the springs over: both rows are sorted by j, so one merge per particle.
+  const std::size_t entries = H.list.entry_count();
+  H.pair_shear.resize(entries);
+  const std::size_t old_n = m_old_list.sphere_count();
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t q = i < old_n ? m_old_list.offsets[i] : 0;
+    const std::uint32_t q_end = i < old_n ? m_old_list.offsets[i + 1] : 0;
+    for (std::uint32_t p = H.list.offsets[i]; p < H.list.offsets[i + 1]; ++p) {
+      const std::uint32_t j = H.list.neighbors[p];
+      while (q < q_end && m_old_list.neighbors[q] < j) ++q;
+      H.pair_shear[p] = (q < q_end && m_old_list.neighbors[q] == j) ? m_old_shear[q] : Vec3::Zero();
+    }
+  }
+  H.wall_shear.resize(n * static_cast<std::size_t>(H.wall_slots), Vec3::Zero());
+
+  // Reverse index: for each particle, the entries where it is the second of the pair, in
+  // increasing entry order (a counting sort).
+  m_rev_offsets.assign(n + 1, 0);
+  for (std::size_t p = 0; p < entries; ++p) ++m_rev_offsets[H.list.neighbors[p] + 1];
+  for (std::size_t i = 0; i < n; ++i) m_rev_offsets[i + 1] += m_rev_offsets[i];
+  m_rev_entries.resize(entries);
+  {
+    // The old list has handed its springs over: its offsets serve as the cursor (no
+    // allocation once grown).
+    std::vector<std::uint32_t>& cursor = m_old_list.offsets;
+    cursor.assign(m_rev_offsets.begin(), m_rev_offsets.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::uint32_t p = H.list.offsets[i]; p < H.list.offsets[i + 1]; ++p) {
+        m_rev_entries[cursor[H.list.neighbors[p]]++] = p;
+      }
+    }
+    // Leave the old list well formed (empty rows) for the next hand-over's bounds.
+    m_old_list.offsets.assign(1, 0);
+    m_old_list.neighbors.clear();
+  }
+  m_pair_force.resize(entries);
+  m_pair_cross.resize(entries, Vec3::Zero());
+  m_pair_roll.resize(entries, Vec3::Zero());
+  H.x_at_build = P.x;
+  m_needs_rebuild = false;
+}
+
+double DemSolver::kinetic_energy() const {
+  const Particles& p = m_state.particles;
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    e += 0.5 * p.v[i].squaredNorm() / p.inv_mass[i] + 0.5 * p.w[i].squaredNorm() / p.inv_inertia[i];
+  }
+  return e;
+}
+
+std::pair<double, double> DemSolver::overlap_figures() const {
+  const Particles& P = m_state.particles;
+  const NeighborList& list = m_state.history.list;
+  double worst = 0.0;
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i + 1 < list.offsets.size() && i < P.size(); ++i) {
+    for (const std::uint32_t j : list.of(i)) {
+      const double dist = m_domain.minimum_image(P.x[j] - P.x[i]).norm();
+      const double depth = P.r[i] + P.r[j] - dist;
+      if (depth <= 0.0) continue;
+      const double rel = depth / (2.0 * std::min(P.r[i], P.r[j]));
+      worst = std::max(worst, rel);
+      sum += rel;
+      ++count;
+    }
+  }
+  return {worst, count ? sum / static_cast<double>(count) : 0.0};
+}
+
+std::size_t DemSolver::contact_count() const {
+  const Particles& P = m_state.particles;
+  const NeighborList& list = m_state.history.list;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i + 1 < list.offsets.size() && i < P.size(); ++i) {
+    for (const std::uint32_t j : list.of(i)) {
+      if (m_domain.minimum_image(P.x[j] - P.x[i]).norm() < P.r[i] + P.r[j]) ++count;
+    }
+  }
+  return count;
+}
+
+}  // namespace beadpack::dem
