@@ -75,8 +75,9 @@ Columns resolve_columns(const TextFile& file, const std::vector<std::string_view
     columns.diameter = true;
   }
   if (columns.radius == kAbsent) {
-    file.fail("ITEM: ATOMS has no column 'radius' (nor 'diameter'): the sphere sizes are needed "
-              "(LIGGGHTS: dump custom ... radius)");
+    file.fail(
+        "ITEM: ATOMS has no column 'radius' (nor 'diameter'): the sphere sizes are needed "
+        "(LIGGGHTS: dump custom ... radius)");
   }
   return columns;
 }
@@ -91,7 +92,8 @@ struct Box {
 
 }  // namespace
 
-LammpsDump read_lammps_dump_frame(const std::filesystem::path& path, const std::vector<std::string>& type_names) {
+LammpsDump read_lammps_dump_frame(const std::filesystem::path& path,
+                                  const std::vector<std::string>& type_names) {
   TextFile file(path);
   std::vector<std::string_view> fields;
   std::string_view line;
@@ -110,7 +112,8 @@ LammpsDump read_lammps_dump_frame(const std::filesystem::path& path, const std::
   // The next line holding a header item's data; a header is never blank.
   const auto data_line = [&](std::string_view item) -> const std::vector<std::string_view>& {
     if (!file.next_line(line)) {
-      file.fail_at(file.line_number(), "the file ends inside ITEM: " + std::string(item) + " (truncated?)");
+      file.fail_at(file.line_number(),
+                   "the file ends inside ITEM: " + std::string(item) + " (truncated?)");
     }
     if (is_blank(line) || is_item(line)) {
       file.fail("expected the values of ITEM: " + std::string(item) + ", found " +
@@ -122,17 +125,20 @@ LammpsDump read_lammps_dump_frame(const std::filesystem::path& path, const std::
   const auto header_integer = [&](std::string_view item) {
     const auto& values = data_line(item);
     const auto value = values.size() == 1 ? parse_integer(values[0]) : std::nullopt;
-    if (!value) file.fail("ITEM: " + std::string(item) + " needs one integer, found " + quote_token(trim(line)));
+    if (!value)
+      file.fail("ITEM: " + std::string(item) + " needs one integer, found " +
+                quote_token(trim(line)));
     return *value;
   };
   const auto fewer_atoms = [&](std::int64_t read) {
-    file.fail("found " + quote_token(trim(line)) + " after " + std::to_string(read) + " of the " + std::to_string(count) +
-              " atoms that NUMBER OF ATOMS announced on line " + std::to_string(count_line) +
-              ": fewer atom lines than announced");
+    file.fail("found " + quote_token(trim(line)) + " after " + std::to_string(read) + " of the " +
+              std::to_string(count) + " atoms that NUMBER OF ATOMS announced on line " +
+              std::to_string(count_line) + ": fewer atom lines than announced");
   };
   const auto ends_early = [&](std::int64_t read) {
     file.fail_at(file.line_number(), "the file ends after " + std::to_string(read) + " of the " +
-                                         std::to_string(count) + " atoms that NUMBER OF ATOMS announced on line " +
+                                         std::to_string(count) +
+                                         " atoms that NUMBER OF ATOMS announced on line " +
                                          std::to_string(count_line) + " (truncated?)");
   };
 
@@ -163,13 +169,16 @@ LammpsDump read_lammps_dump_frame(const std::filesystem::path& path, const std::
       }
       const std::size_t flags = fields.size() - first_flag;
       if (flags != 0 && flags != 3) {
-        file.fail("ITEM: BOX BOUNDS needs three boundary flags (such as 'ff ff ff' or 'pp pp ff'), found " +
-                  quote_token(item.substr(10)));
+        file.fail(
+            "ITEM: BOX BOUNDS needs three boundary flags (such as 'ff ff ff' or 'pp pp ff'), "
+            "found " +
+            quote_token(item.substr(10)));
       }
       for (std::size_t k = 0; k < flags; ++k) {
         const auto flag = fields[first_flag + k];
         if (flag.size() != 2 || flag.find_first_not_of("pfsm") != std::string_view::npos) {
-          file.fail("ITEM: BOX BOUNDS flag " + quote_token(flag) + " is not a LAMMPS boundary (two of p, f, s, m)");
+          file.fail("ITEM: BOX BOUNDS flag " + quote_token(flag) +
+                    " is not a LAMMPS boundary (two of p, f, s, m)");
         }
         parsed.periodic[k] = flag == "pp";
       }
@@ -184,12 +193,13 @@ LammpsDump read_lammps_dump_frame(const std::filesystem::path& path, const std::
           if (per_line == 3) tilt = parse_finite(values[2]);
         }
         if (!lo || !hi || !tilt) {
-          file.fail("ITEM: BOX BOUNDS needs " + std::to_string(per_line) + " finite numbers for " + axis[k] +
-                    " (lower, upper" + std::string(per_line == 3 ? ", tilt" : "") + "), found " + quote_token(trim(line)));
+          file.fail("ITEM: BOX BOUNDS needs " + std::to_string(per_line) + " finite numbers for " +
+                    axis[k] + " (lower, upper" + std::string(per_line == 3 ? ", tilt" : "") +
+                    "), found " + quote_token(trim(line)));
         }
         if (*lo > *hi) {
-          file.fail(std::string("ITEM: BOX BOUNDS: the lower ") + axis[k] + " bound " + std::string(values[0]) +
-                    " exceeds the upper bound " + std::string(values[1]));
+          file.fail(std::string("ITEM: BOX BOUNDS: the lower ") + axis[k] + " bound " +
+                    std::string(values[0]) + " exceeds the upper bound " + std::string(values[1]));
         }
         parsed.lower[static_cast<Eigen::Index>(k)] = *lo;
         parsed.upper[static_cast<Eigen::Index>(k)] = *hi;
@@ -199,14 +209,18 @@ LammpsDump read_lammps_dump_frame(const std::filesystem::path& path, const std::
       const std::int64_t atoms_line = file.line_number();
       if (!have_timestep || !have_count || !box) {
         file.fail(std::string("ITEM: ATOMS comes before ITEM: ") +
-                  (!have_timestep ? "TIMESTEP" : !have_count ? "NUMBER OF ATOMS" : "BOX BOUNDS") + " in the frame begun on line " +
-                  std::to_string(frame_line));
+                  (!have_timestep ? "TIMESTEP"
+                   : !have_count  ? "NUMBER OF ATOMS"
+                                  : "BOX BOUNDS") +
+                  " in the frame begun on line " + std::to_string(frame_line));
       }
       split_whitespace(item.substr(5), fields);
       const std::vector<std::string_view> names(fields);
       const Columns columns = resolve_columns(file, names);
       if (box->triclinic && (columns.scaled[0] || columns.scaled[1] || columns.scaled[2])) {
-        file.fail("scaled coordinates (xs ys zs) in a triclinic box are not supported: dump x y z instead");
+        file.fail(
+            "scaled coordinates (xs ys zs) in a triclinic box are not supported: dump x y z "
+            "instead");
       }
       const auto atoms_start = file.position();
       // Skip the atoms to see whether another frame follows: only the last one is parsed.
@@ -223,8 +237,8 @@ LammpsDump read_lammps_dump_frame(const std::filesystem::path& path, const std::
         }
         if (!is_item(line)) {
           file.fail("expected an 'ITEM:' line after the " + std::to_string(count) +
-                    " atoms that NUMBER OF ATOMS announced on line " + std::to_string(count_line) + ", found " +
-                    quote_token(trim(line)) + ": more atom lines than announced");
+                    " atoms that NUMBER OF ATOMS announced on line " + std::to_string(count_line) +
+                    ", found " + quote_token(trim(line)) + ": more atom lines than announced");
         }
         last = false;
         break;
@@ -249,7 +263,8 @@ LammpsDump read_lammps_dump_frame(const std::filesystem::path& path, const std::
       frame.triclinic = box->triclinic;
       Packing& packing = frame.packing;
       // Bounded by the file size too: a corrupt count must not reserve gigabytes.
-      const auto reserve = std::min<std::size_t>(static_cast<std::size_t>(count), file.remaining() / (2 * columns.count));
+      const auto reserve = std::min<std::size_t>(static_cast<std::size_t>(count),
+                                                 file.remaining() / (2 * columns.count));
       packing.reserve(reserve);
       std::vector<std::int64_t> lines;
       lines.reserve(reserve);
@@ -257,7 +272,8 @@ LammpsDump read_lammps_dump_frame(const std::filesystem::path& path, const std::
       const auto number = [&](std::size_t column) {
         const auto value = parse_finite(fields[column]);
         if (!value) {
-          file.fail("column " + quote_token(names[column]) + ": " + quote_token(fields[column]) + " is not a finite number");
+          file.fail("column " + quote_token(names[column]) + ": " + quote_token(fields[column]) +
+                    " is not a finite number");
         }
         return *value;
       };
@@ -266,24 +282,28 @@ LammpsDump read_lammps_dump_frame(const std::filesystem::path& path, const std::
         split_whitespace(line, fields);
         if (fields.size() != columns.count) {
           file.fail("has " + std::to_string(fields.size()) + " fields, ITEM: ATOMS on line " +
-                    std::to_string(atoms_line) + " names " + std::to_string(columns.count) + " columns");
+                    std::to_string(atoms_line) + " names " + std::to_string(columns.count) +
+                    " columns");
         }
         std::int64_t id = k + 1;
         if (columns.id != kAbsent) {
           const auto value = parse_integer(fields[columns.id]);
-          if (!value) file.fail("column 'id': " + quote_token(fields[columns.id]) + " is not an integer");
+          if (!value)
+            file.fail("column 'id': " + quote_token(fields[columns.id]) + " is not an integer");
           id = *value;
         }
         std::int64_t type = 1;
         if (columns.type != kAbsent) {
           const auto value = parse_integer(fields[columns.type]);
           if (!value || *value < 1 || *value > 65536) {
-            file.fail("column 'type': " + quote_token(fields[columns.type]) + " is not an atom type (an integer 1..65536)");
+            file.fail("column 'type': " + quote_token(fields[columns.type]) +
+                      " is not an atom type (an integer 1..65536)");
           }
           type = *value;
         }
         if (!type_names.empty() && type > static_cast<std::int64_t>(type_names.size())) {
-          file.fail("column 'type': type " + std::to_string(type) + " has no species name (the names given cover types 1.." +
+          file.fail("column 'type': type " + std::to_string(type) +
+                    " has no species name (the names given cover types 1.." +
                     std::to_string(type_names.size()) + ")");
         }
         max_type = std::max(max_type, type);
@@ -291,13 +311,14 @@ LammpsDump read_lammps_dump_frame(const std::filesystem::path& path, const std::
         for (std::size_t a = 0; a < 3; ++a) {
           const auto e = static_cast<Eigen::Index>(a);
           const double value = number(columns.position[a]);
-          centre[e] = columns.scaled[a] ? box->lower[e] + value * (box->upper[e] - box->lower[e]) : value;
+          centre[e] =
+              columns.scaled[a] ? box->lower[e] + value * (box->upper[e] - box->lower[e]) : value;
         }
         double radius = number(columns.radius);
         if (columns.diameter) radius *= 0.5;
         if (!(radius > 0.0)) {
-          file.fail("column " + quote_token(names[columns.radius]) + ": " + quote_token(fields[columns.radius]) +
-                    " must be > 0 (metres)");
+          file.fail("column " + quote_token(names[columns.radius]) + ": " +
+                    quote_token(fields[columns.radius]) + " must be > 0 (metres)");
         }
         packing.id.push_back(id);
         packing.x.push_back(centre);
@@ -309,7 +330,8 @@ LammpsDump read_lammps_dump_frame(const std::filesystem::path& path, const std::
       if (!type_names.empty()) {
         packing.species_names = type_names;
       } else {
-        for (std::int64_t t = 1; t <= max_type; ++t) packing.species_names.push_back(std::to_string(t));
+        for (std::int64_t t = 1; t <= max_type; ++t)
+          packing.species_names.push_back(std::to_string(t));
       }
       return frame;
     } else {
@@ -325,14 +347,16 @@ LammpsDump read_lammps_dump_frame(const std::filesystem::path& path, const std::
     }
   }
   if (frame_line != 0) {
-    file.fail_at(file.line_number(), "the file ends inside the frame begun on line " + std::to_string(frame_line) +
+    file.fail_at(file.line_number(), "the file ends inside the frame begun on line " +
+                                         std::to_string(frame_line) +
                                          ", before its ITEM: ATOMS (truncated?)");
   }
   file.fail_file(file.line_number() == 0 ? "empty file: a LAMMPS dump starts with 'ITEM: TIMESTEP'"
                                          : "no 'ITEM: ATOMS' section: not a LAMMPS dump");
 }
 
-Packing read_lammps_dump(const std::filesystem::path& path, const std::vector<std::string>& type_names) {
+Packing read_lammps_dump(const std::filesystem::path& path,
+                         const std::vector<std::string>& type_names) {
   return read_lammps_dump_frame(path, type_names).packing;
 }
 
@@ -346,7 +370,8 @@ std::string packing_to_dump(const Packing& packing, std::int64_t timestep) {
   Vec3 upper = container.upper();
   std::array<bool, 3> periodic{false, false, false};
   for (Eigen::Index k = 0; k < 3; ++k) {
-    periodic[static_cast<std::size_t>(k)] = !container.is_cylinder() && container.periodic[static_cast<std::size_t>(k)];
+    periodic[static_cast<std::size_t>(k)] =
+        !container.is_cylinder() && container.periodic[static_cast<std::size_t>(k)];
     if (periodic[static_cast<std::size_t>(k)] || n == 0) continue;
     double low = std::numeric_limits<double>::infinity();
     double high = -low;
@@ -395,7 +420,8 @@ std::string packing_to_dump(const Packing& packing, std::int64_t timestep) {
   return out;
 }
 
-void write_lammps_dump(const std::filesystem::path& path, const Packing& packing, std::int64_t timestep) {
+void write_lammps_dump(const std::filesystem::path& path, const Packing& packing,
+                       std::int64_t timestep) {
   write_file_atomic(path, packing_to_dump(packing, timestep));
 }
 

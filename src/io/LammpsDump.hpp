@@ -15,12 +15,12 @@ namespace beadpack {
 
 /// One frame of a LAMMPS/LIGGGHTS text dump: the spheres and the simulation box around them.
 struct LammpsDump {
-  Packing packing;         ///< container left default: the caller sets it
+  Packing packing;  ///< container left default: the caller sets it
   std::int64_t timestep = 0;
   Vec3 lower = Vec3::Zero();  ///< box lower bounds, m (a triclinic box: its bounding box)
   Vec3 upper = Vec3::Zero();  ///< box upper bounds, m
   std::array<bool, 3> periodic{false, false, false};  ///< boundary flag "pp" per axis
-  bool triclinic = false;  ///< BOX BOUNDS carried xy xz yz tilt factors
+  bool triclinic = false;                             ///< BOX BOUNDS carried xy xz yz tilt factors
 };
 
 /// Reads the last frame of a LAMMPS/LIGGGHTS text dump (`ITEM: TIMESTEP`, `NUMBER OF ATOMS`,
@@ -39,7 +39,8 @@ LammpsDump read_lammps_dump_frame(const std::filesystem::path& path,
                                   const std::vector<std::string>& type_names = {});
 
 /// read_lammps_dump_frame(path, type_names).packing.
-Packing read_lammps_dump(const std::filesystem::path& path, const std::vector<std::string>& type_names = {});
+Packing read_lammps_dump(const std::filesystem::path& path,
+                         const std::vector<std::string>& type_names = {});
 
 /// One dump frame: `ITEM: TIMESTEP`, `NUMBER OF ATOMS`, `BOX BOUNDS` (pp on the periodic
 /// axes of a box container, else ff) and `ATOMS id type x y z radius` with type = species
@@ -49,6 +50,7 @@ Packing read_lammps_dump(const std::filesystem::path& path, const std::vector<st
 std::string packing_to_dump(const Packing& packing, std::int64_t timestep = 0);
 
 /// Writes packing_to_dump(packing, timestep) to `path` through a temporary file and a rename.
-void write_lammps_dump(const std::filesystem::path& path, const Packing& packing, std::int64_t timestep = 0);
+void write_lammps_dump(const std::filesystem::path& path, const Packing& packing,
+                       std::int64_t timestep = 0);
 
 }  // namespace beadpack

@@ -28,8 +28,10 @@ void split_csv(std::string_view line, std::vector<std::string_view>& fields) {
   std::size_t start = 0;
   while (true) {
     const auto comma = line.find(',', start);
-    auto field = trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-    if (field.size() >= 2 && field.front() == '"' && field.back() == '"') field = field.substr(1, field.size() - 2);
+    auto field = trim(line.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+    if (field.size() >= 2 && field.front() == '"' && field.back() == '"')
+      field = field.substr(1, field.size() - 2);
     fields.push_back(field);
     if (comma == std::string_view::npos) return;
     start = comma + 1;
@@ -56,7 +58,9 @@ Packing read_packing_csv(const std::filesystem::path& path) {
       break;
     }
   }
-  if (!have_header) file.fail_file("empty file: a packing CSV starts with the header '" + std::string(kHeader) + "'");
+  if (!have_header)
+    file.fail_file("empty file: a packing CSV starts with the header '" + std::string(kHeader) +
+                   "'");
 
   // Map the header's columns; a diameter column stands in for r.
   std::vector<std::string_view> fields;
@@ -78,20 +82,22 @@ Packing read_packing_csv(const std::filesystem::path& path) {
     if (column < 0) continue;  // an extra column: ignored
     auto& slot = where[static_cast<std::size_t>(column)];
     if (slot != std::numeric_limits<std::size_t>::max()) {
-      file.fail("the header names column " + quote_token(name) + " twice (or both r and diameter); expected '" +
-                std::string(kHeader) + "'");
+      file.fail("the header names column " + quote_token(name) +
+                " twice (or both r and diameter); expected '" + std::string(kHeader) + "'");
     }
     slot = c;
   }
   for (int k = 0; k < kColumns; ++k) {
     if (where[static_cast<std::size_t>(k)] == std::numeric_limits<std::size_t>::max()) {
-      file.fail("the header " + quote_token(trim(line)) + " has no column '" + std::string(kNames[static_cast<std::size_t>(k)]) +
+      file.fail("the header " + quote_token(trim(line)) + " has no column '" +
+                std::string(kNames[static_cast<std::size_t>(k)]) +
                 "': a packing CSV starts with the header '" + std::string(kHeader) + "'");
     }
   }
   const std::size_t column_count = fields.size();
   const std::int64_t header_line = file.line_number();
-  const auto radius_name = radius_is_diameter ? std::string("diameter") : std::string(kNames[kRadius]);
+  const auto radius_name =
+      radius_is_diameter ? std::string("diameter") : std::string(kNames[kRadius]);
 
   Packing packing;
   // A line holds at least one character per field plus its separator: bound the reservation
@@ -106,7 +112,9 @@ Packing read_packing_csv(const std::filesystem::path& path) {
   const auto number = [&](std::string_view token, int column) {
     const auto value = parse_finite(token);
     if (!value) {
-      file.fail("column '" + (column == kRadius ? radius_name : std::string(kNames[static_cast<std::size_t>(column)])) +
+      file.fail("column '" +
+                (column == kRadius ? radius_name
+                                   : std::string(kNames[static_cast<std::size_t>(column)])) +
                 "': " + quote_token(token) + " is not a finite number");
     }
     return *value;
@@ -116,8 +124,8 @@ Packing read_packing_csv(const std::filesystem::path& path) {
     if (skipped(line)) continue;
     split_csv(line, fields);
     if (fields.size() != column_count) {
-      file.fail("has " + std::to_string(fields.size()) + " fields, the header (line " + std::to_string(header_line) +
-                ") has " + std::to_string(column_count));
+      file.fail("has " + std::to_string(fields.size()) + " fields, the header (line " +
+                std::to_string(header_line) + ") has " + std::to_string(column_count));
     }
     const auto id_text = fields[where[kId]];
     const auto id = parse_integer(id_text);
@@ -131,18 +139,22 @@ Packing read_packing_csv(const std::filesystem::path& path) {
         if (species_index.size() > std::numeric_limits<std::uint16_t>::max()) {
           file.fail("more than 65536 species names: not a packing");
         }
-        found = species_index.emplace(std::string(name), static_cast<std::uint16_t>(species_index.size())).first;
+        found = species_index
+                    .emplace(std::string(name), static_cast<std::uint16_t>(species_index.size()))
+                    .first;
         packing.species_names.emplace_back(name);
       }
       species = found->second;
       last_name = name;
       last_species = species;
     }
-    const Vec3 centre(number(fields[where[kX]], kX), number(fields[where[kY]], kY), number(fields[where[kZ]], kZ));
+    const Vec3 centre(number(fields[where[kX]], kX), number(fields[where[kY]], kY),
+                      number(fields[where[kZ]], kZ));
     double radius = number(fields[where[kRadius]], kRadius);
     if (radius_is_diameter) radius *= 0.5;
     if (!(radius > 0.0)) {
-      file.fail("column '" + radius_name + "': " + quote_token(fields[where[kRadius]]) + " must be > 0 (metres)");
+      file.fail("column '" + radius_name + "': " + quote_token(fields[where[kRadius]]) +
+                " must be > 0 (metres)");
     }
     packing.id.push_back(*id);
     packing.x.push_back(centre);
@@ -161,11 +173,13 @@ std::string packing_to_csv(const Packing& packing) {
   }
   for (const auto& name : packing.species_names) {
     const bool bad_byte = name.find_first_of(",\"\n\r\t") != std::string::npos ||
-                          std::any_of(name.begin(), name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; });
+                          std::any_of(name.begin(), name.end(),
+                                      [](char c) { return static_cast<unsigned char>(c) < 0x20; });
     if (name.empty() || bad_byte || trim(name) != name) {
-      throw InputError("species name " + quote_token(name) +
-                       " cannot be written to a packing CSV: names must be non-empty, without commas, "
-                       "quotes, control characters or leading/trailing blanks");
+      throw InputError(
+          "species name " + quote_token(name) +
+          " cannot be written to a packing CSV: names must be non-empty, without commas, "
+          "quotes, control characters or leading/trailing blanks");
     }
   }
   std::string out;
@@ -174,9 +188,10 @@ std::string packing_to_csv(const Packing& packing) {
   out.append(kHeader).push_back('\n');
   for (std::size_t i = 0; i < n; ++i) {
     if (packing.species[i] >= packing.species_names.size()) {
-      throw std::invalid_argument("packing_to_csv: sphere " + std::to_string(i) + " has species index " +
-                                  std::to_string(packing.species[i]) + " but only " +
-                                  std::to_string(packing.species_names.size()) + " species names");
+      throw std::invalid_argument("packing_to_csv: sphere " + std::to_string(i) +
+                                  " has species index " + std::to_string(packing.species[i]) +
+                                  " but only " + std::to_string(packing.species_names.size()) +
+                                  " species names");
     }
     append_integer(out, packing.id[i]);
     out.push_back(',');

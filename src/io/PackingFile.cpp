@@ -22,9 +22,12 @@ namespace packing_text {
 
 namespace {
 
-bool is_control(unsigned char c) { return (c < 0x20 && c != '\t' && c != '\r' && c != '\n') || c == 0x7f; }
+bool is_control(unsigned char c) {
+  return (c < 0x20 && c != '\t' && c != '\r' && c != '\n') || c == 0x7f;
+}
 
-std::string read_whole(const std::filesystem::path& path, const std::string& name, std::size_t limit) {
+std::string read_whole(const std::filesystem::path& path, const std::string& name,
+                       std::size_t limit) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) {
     throw InputError("cannot read '" + name + "': it is a folder, not a packing file");
@@ -37,7 +40,8 @@ std::string read_whole(const std::filesystem::path& path, const std::string& nam
   // Read in large blocks: no per-character stream overhead, and works for pipes too.
   char block[1 << 16];
   while (text.size() < limit && in) {
-    in.read(block, static_cast<std::streamsize>(std::min<std::size_t>(sizeof block, limit - text.size())));
+    in.read(block,
+            static_cast<std::streamsize>(std::min<std::size_t>(sizeof block, limit - text.size())));
     text.append(block, static_cast<std::size_t>(in.gcount()));
   }
   if (in.bad()) throw InputError("cannot read '" + name + "': read failed");
@@ -51,13 +55,17 @@ TextFile::TextFile(const std::filesystem::path& path)
   // A UTF-8 byte-order mark (spreadsheet exports) is not content.
   if (m_text.starts_with("\xEF\xBB\xBF")) m_offset = 3;
   const auto begin = m_text.begin() + static_cast<std::ptrdiff_t>(m_offset);
-  const auto bad = std::find_if(begin, m_text.end(), [](char c) { return is_control(static_cast<unsigned char>(c)); });
+  const auto bad = std::find_if(begin, m_text.end(),
+                                [](char c) { return is_control(static_cast<unsigned char>(c)); });
   if (bad != m_text.end()) {
     const auto line = 1 + std::count(begin, bad, '\n');
-    const auto line_start = std::find(std::make_reverse_iterator(bad), std::make_reverse_iterator(begin), '\n').base();
+    const auto line_start =
+        std::find(std::make_reverse_iterator(bad), std::make_reverse_iterator(begin), '\n').base();
     char code[8];
-    std::snprintf(code, sizeof code, "0x%02x", static_cast<unsigned>(static_cast<unsigned char>(*bad)));
-    fail_at(line, "byte " + std::string(code) + " at character " + std::to_string(bad - line_start + 1) +
+    std::snprintf(code, sizeof code, "0x%02x",
+                  static_cast<unsigned>(static_cast<unsigned char>(*bad)));
+    fail_at(line, "byte " + std::string(code) + " at character " +
+                      std::to_string(bad - line_start + 1) +
                       " is not text: this is not a CSV or LAMMPS dump file");
   }
   // Every writer ends its last line; a last line without a newline is a cut-off file, and the
@@ -66,8 +74,9 @@ TextFile::TextFile(const std::filesystem::path& path)
   const auto tail_start = last_newline == std::string::npos ? m_offset : last_newline + 1;
   if (!is_blank(std::string_view(m_text).substr(tail_start))) {
     const auto line = 1 + std::count(begin, m_text.end(), '\n');
-    fail_at(line, "the last line has no end-of-line: the file looks truncated (every line of a packing "
-                  "file ends with a newline)");
+    fail_at(line,
+            "the last line has no end-of-line: the file looks truncated (every line of a packing "
+            "file ends with a newline)");
   }
 }
 
@@ -76,7 +85,8 @@ bool TextFile::next_line(std::string_view& line) {
   const char* start = m_text.data() + m_offset;
   const std::size_t left = m_text.size() - m_offset;
   const void* newline = std::memchr(start, '\n', left);
-  const std::size_t length = newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - start) : left;
+  const std::size_t length =
+      newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - start) : left;
   m_offset += length + (newline ? 1 : 0);
   ++m_line;
   line = std::string_view(start, length);
@@ -95,17 +105,20 @@ void TextFile::fail_file(std::string_view what) const {
 }
 
 std::optional<double> parse_finite(std::string_view token) {
-  if (token.size() > 1 && token.front() == '+' && token[1] != '-' && token[1] != '+') token.remove_prefix(1);
+  if (token.size() > 1 && token.front() == '+' && token[1] != '-' && token[1] != '+')
+    token.remove_prefix(1);
   double value = 0.0;
   const auto result = std::from_chars(token.data(), token.data() + token.size(), value);
-  if (result.ec != std::errc() || result.ptr != token.data() + token.size() || !std::isfinite(value)) {
+  if (result.ec != std::errc() || result.ptr != token.data() + token.size() ||
+      !std::isfinite(value)) {
     return std::nullopt;
   }
   return value;
 }
 
 std::optional<std::int64_t> parse_integer(std::string_view token) {
-  if (token.size() > 1 && token.front() == '+' && token[1] != '-' && token[1] != '+') token.remove_prefix(1);
+  if (token.size() > 1 && token.front() == '+' && token[1] != '-' && token[1] != '+')
+    token.remove_prefix(1);
   std::int64_t value = 0;
   const auto result = std::from_chars(token.data(), token.data() + token.size(), value);
   if (result.ec != std::errc() || result.ptr != token.data() + token.size()) return std::nullopt;
@@ -181,7 +194,8 @@ void check_unique_ids(const TextFile& file, const std::vector<std::int64_t>& ids
   std::vector<std::size_t> order(ids.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   // Stable, so the first of two equal ids is the earlier line.
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return ids[a] < ids[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return ids[a] < ids[b]; });
   // In each run of equal ids the first is the original and the second its earliest repeat;
   // report the repeat that comes first in the file.
   std::size_t first_bad = ids.size();
@@ -195,8 +209,9 @@ void check_unique_ids(const TextFile& file, const std::vector<std::int64_t>& ids
     }
   }
   if (first_bad < ids.size()) {
-    file.fail_at(lines[first_bad], "duplicate id " + std::to_string(ids[first_bad]) + " (already used on line " +
-                                       std::to_string(lines[first_bad_original]) + "): ids must be unique");
+    file.fail_at(lines[first_bad],
+                 "duplicate id " + std::to_string(ids[first_bad]) + " (already used on line " +
+                     std::to_string(lines[first_bad_original]) + "): ids must be unique");
   }
 }
 
@@ -207,14 +222,17 @@ PackingFormat packing_format_for_path(const std::filesystem::path& path) {
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (extension == ".csv") return PackingFormat::Csv;
-  if (extension == ".dump" || extension == ".lammpstrj" || extension == ".lammps") return PackingFormat::LammpsDump;
+  if (extension == ".dump" || extension == ".lammpstrj" || extension == ".lammps")
+    return PackingFormat::LammpsDump;
   if (extension == ".vtk") return PackingFormat::Vtk;
-  throw InputError("cannot tell the format of '" + path.string() + "' from its extension '" + extension +
-                   "': allowed are .csv (id,species,x,y,z,r), .dump/.lammpstrj/.lammps (LAMMPS text dump) "
-                   "and .vtk (legacy VTK polydata)");
+  throw InputError(
+      "cannot tell the format of '" + path.string() + "' from its extension '" + extension +
+      "': allowed are .csv (id,species,x,y,z,r), .dump/.lammpstrj/.lammps (LAMMPS text dump) "
+      "and .vtk (legacy VTK polydata)");
 }
 
-Packing read_packing_file(const std::filesystem::path& path, const std::vector<std::string>& dump_type_names) {
+Packing read_packing_file(const std::filesystem::path& path,
+                          const std::vector<std::string>& dump_type_names) {
   // Only the head is needed to tell the formats apart; the chosen reader reads the whole file.
   const std::string name = path.string();
   const std::string head = packing_text::read_whole(path, name, 1 << 16);
@@ -236,10 +254,12 @@ Packing read_packing_file(const std::filesystem::path& path, const std::vector<s
   if (first.find(',') != std::string_view::npos) return read_packing_csv(path);
   // Both readers would fail; the message says what either format needs.
   const std::string allowed =
-      "allowed are CSV with the header 'id,species,x,y,z,r' and LAMMPS/LIGGGHTS text dumps beginning 'ITEM: "
+      "allowed are CSV with the header 'id,species,x,y,z,r' and LAMMPS/LIGGGHTS text dumps "
+      "beginning 'ITEM: "
       "TIMESTEP'";
   if (first.empty()) throw InputError("'" + name + "': empty file, not a packing: " + allowed);
-  throw InputError("'" + name + "' line " + std::to_string(first_line) + ": " + packing_text::quote_token(first) +
+  throw InputError("'" + name + "' line " + std::to_string(first_line) + ": " +
+                   packing_text::quote_token(first) +
                    " begins neither a packing CSV nor a LAMMPS dump: " + allowed);
 }
 

@@ -32,7 +32,9 @@ std::string packing_to_vtk(const Packing& packing) {
 
   std::string out;
   out.reserve(512 + n * 110);
-  out.append("# vtk DataFile Version 3.0\n").append(title).append("\nASCII\nDATASET POLYDATA\nPOINTS ");
+  out.append("# vtk DataFile Version 3.0\n")
+      .append(title)
+      .append("\nASCII\nDATASET POLYDATA\nPOINTS ");
   append_integer(out, static_cast<std::int64_t>(n));
   out.append(" double\n");
   for (std::size_t i = 0; i < n; ++i) {

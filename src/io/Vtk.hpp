@@ -14,7 +14,8 @@ namespace beadpack {
 /// (m, double) and `species` (the species index, int; the title line lists index=name).
 /// In ParaView: Glyph filter, glyph type Sphere, Scale Array `diameter`, Scale Factor 1
 /// (the Sphere glyph has radius 0.5) shows the beads at their true size; color by `species`.
-/// OVITO reads the same file and takes `radius` as the particle radius.
+/// For OVITO write a LAMMPS dump instead (io/LammpsDump.hpp): OVITO reads legacy VTK as a
+/// mesh, but a dump's `radius` column as particle radii.
 std::string packing_to_vtk(const Packing& packing);
 
 /// Writes packing_to_vtk(packing) to `path` through a temporary file and a rename.

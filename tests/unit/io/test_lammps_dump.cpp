@@ -25,7 +25,8 @@ const char* const kLiggghtsDump =
     "-1.0000000000e-02 1.0000000000e-02\n"
     "0.0000000000e+00 5.0000000000e-02\n"
     "ITEM: ATOMS id type x y z vx vy vz fx fy fz omegax omegay omegaz radius \n"
-    "3 1 1.0000000000e-03 -2.0000000000e-03 1.2000000000e-03 0 0 0 0 0 -1.5e-05 0 0 0 1.2000000000e-03 \n"
+    "3 1 1.0000000000e-03 -2.0000000000e-03 1.2000000000e-03 0 0 0 0 0 -1.5e-05 0 0 0 "
+    "1.2000000000e-03 \n"
     "1 2 -4.0e-03 3.0e-03 1.0e-03 1e-9 -2e-9 3e-9 0 0 0 0.1 0.2 0.3 1.0000000000e-03 \n"
     "2 1 0 0 3.5e-03 0 0 0 0 0 0 0 0 0 1.2e-03 \n";
 
@@ -59,6 +60,25 @@ TEST_CASE("LAMMPS dump: LIGGGHTS' usual column list is read", "[io]") {
              Contains("line 11") && Contains("type 2"));
 }
 
+TEST_CASE("LAMMPS dump: a real LIGGGHTS 3.8 dump with its usual columns, last of three frames",
+          "[io]") {
+  // Written by LIGGGHTS itself from data/liggghts-3-frames.in (the script is beside it).
+  const auto frame = read_lammps_dump_frame(std::filesystem::path(BEADPACK_SOURCE_DIR) /
+                                            "tests/unit/io/data/liggghts-3-frames.dump");
+  const Packing& p = frame.packing;
+  REQUIRE(p.size() == 3);
+  CHECK(frame.timestep == 200);
+  CHECK(frame.lower == Vec3(-0.01, -0.01, 0.0));
+  CHECK(frame.upper == Vec3(0.01, 0.01, 0.02));
+  CHECK(p.id == std::vector<std::int64_t>{1, 2, 3});
+  CHECK(p.species == std::vector<std::uint16_t>{0, 1, 0});
+  // The script's diameters 2, 1.5 and 2.5 mm; x and y untouched by the fall, z as printed.
+  CHECK(p.r == std::vector<double>{0.001, 0.00075, 0.00125});
+  CHECK(p.x[0] == Vec3(0.001, 0.002, 0.0029951));
+  CHECK(p.x[1] == Vec3(-0.004, 0.003, 0.00499509));
+  CHECK(p.x[2] == Vec3(0.003, -0.005, 0.0079951));
+}
+
 TEST_CASE("LAMMPS dump: the LIGGGHTS 3.8 pour in an 18 mm cylinder is read correctly", "[io]") {
   const auto frame = read_lammps_dump_frame(test::files::shared_data("liggghts-pour-18mm.dump"));
   const Packing& p = frame.packing;
@@ -88,11 +108,12 @@ TEST_CASE("LAMMPS dump: the LIGGGHTS 3.8 pour in an 18 mm cylinder is read corre
 
 TEST_CASE("LAMMPS dump: columns in any order, unwrapped, without id or type", "[io]") {
   test::files::TempDir dir;
-  test::files::write_text(dir / "o.dump",
-                   "ITEM: TIMESTEP\n5\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp ff\n0 1\n0 2\n0 3\n"
-                   "ITEM: ATOMS radius mass zu c_extra[1] yu xu\n"
-                   "0.1 7 0.3 -1 0.2 1.5\n"
-                   "0.2 7 0.6 -1 0.5 -0.25\n");
+  test::files::write_text(
+      dir / "o.dump",
+      "ITEM: TIMESTEP\n5\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp ff\n0 1\n0 2\n0 3\n"
+      "ITEM: ATOMS radius mass zu c_extra[1] yu xu\n"
+      "0.1 7 0.3 -1 0.2 1.5\n"
+      "0.2 7 0.6 -1 0.5 -0.25\n");
   const auto frame = read_lammps_dump_frame(dir / "o.dump");
   const Packing& p = frame.packing;
   REQUIRE(p.size() == 2);
@@ -107,11 +128,12 @@ TEST_CASE("LAMMPS dump: columns in any order, unwrapped, without id or type", "[
 
 TEST_CASE("LAMMPS dump: scaled coordinates go through the box bounds; diameter halves", "[io]") {
   test::files::TempDir dir;
-  test::files::write_text(dir / "s.dump",
-                   "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff ff\n-0.01 0.01\n0 0.02\n"
-                   "0.005 0.045\nITEM: ATOMS type diameter id zs ys xs\n"
-                   "2 0.002 10 0.5 0.25 0\n"
-                   "1 0.003 11 1 1 0.75\n");
+  test::files::write_text(
+      dir / "s.dump",
+      "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff ff\n-0.01 0.01\n0 0.02\n"
+      "0.005 0.045\nITEM: ATOMS type diameter id zs ys xs\n"
+      "2 0.002 10 0.5 0.25 0\n"
+      "1 0.003 11 1 1 0.75\n");
   const Packing p = read_lammps_dump(dir / "s.dump");
   REQUIRE(p.size() == 2);
   // x = lo + s (hi - lo), each product exact or within one rounding.
@@ -130,9 +152,11 @@ TEST_CASE("LAMMPS dump: the last of several frames; UNITS and TIME sections skip
   test::files::TempDir dir;
   const std::string frame1 =
       "ITEM: UNITS\nsi\nITEM: TIME\n0.5\nITEM: TIMESTEP\n100\nITEM: NUMBER OF ATOMS\n1\n"
-      "ITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\nITEM: ATOMS id type x y z radius\n1 1 0.5 0.5 0.5 0.1\n";
+      "ITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\nITEM: ATOMS id type x y z radius\n1 1 0.5 0.5 0.5 "
+      "0.1\n";
   const std::string frame2 =
-      "ITEM: TIMESTEP\n200\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS xy xz yz pp ff ff\n0 1 0\n0 1 0\n0 2 0\n"
+      "ITEM: TIMESTEP\n200\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS xy xz yz pp ff ff\n0 1 0\n0 "
+      "1 0\n0 2 0\n"
       "ITEM: ATOMS id type x y z radius\n4 3 0.1 0.2 0.3 0.05\n5 1 0.4 0.5 0.6 0.07\n\n";
   test::files::write_text(dir / "m.dump", frame1 + "\n" + frame2);
   const auto frame = read_lammps_dump_frame(dir / "m.dump");
@@ -146,7 +170,8 @@ TEST_CASE("LAMMPS dump: the last of several frames; UNITS and TIME sections skip
   CHECK(frame.packing.species == std::vector<std::uint16_t>{2, 0});
 }
 
-TEST_CASE("LAMMPS dump writer: header items, periodic flags and a box around every sphere", "[io]") {
+TEST_CASE("LAMMPS dump writer: header items, periodic flags and a box around every sphere",
+          "[io]") {
   Packing p;
   p.container = Container::box(Vec3(1, 2, 3), {true, false, false});
   p.species_names = {"L", "S"};
@@ -163,7 +188,8 @@ TEST_CASE("LAMMPS dump writer: header items, periodic flags and a box around eve
   Packing loose;
   loose.species_names = {"A"};
   loose.add(Vec3(5, 6, 7), 0.5, 0);
-  CHECK_THAT(packing_to_dump(loose), Contains("ITEM: BOX BOUNDS ff ff ff\n4.5 5.5\n5.5 6.5\n6.5 7.5\n"));
+  CHECK_THAT(packing_to_dump(loose),
+             Contains("ITEM: BOX BOUNDS ff ff ff\n4.5 5.5\n5.5 6.5\n6.5 7.5\n"));
 
   // A cylinder: its bounding box.
   Packing cylinder;

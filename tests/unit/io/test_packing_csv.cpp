@@ -43,7 +43,8 @@ TEST_CASE("packing CSV: any finite bit pattern survives the round trip", "[io]")
       const std::uint64_t bits = rng.next_u64();
       std::memcpy(&value, &bits, sizeof value);
     }
-    if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]) || !std::isfinite(v[3]) || v[3] == 0.0) {
+    if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]) ||
+        !std::isfinite(v[3]) || v[3] == 0.0) {
       continue;
     }
     p.add(Vec3(v[0], v[1], v[2]), std::abs(v[3]), 0);
@@ -68,7 +69,9 @@ TEST_CASE("packing CSV -> LAMMPS dump -> CSV is bit-exact", "[io]") {
 
 TEST_CASE("packing CSV: species names in order of first appearance", "[io]") {
   test::files::TempDir dir;
-  test::files::write_text(dir / "s.csv", "id,species,x,y,z,r\n7,small,0,0,0,1e-3\n3,large,1,0,0,2e-3\n9,small,2,0,0,1e-3\n");
+  test::files::write_text(
+      dir / "s.csv",
+      "id,species,x,y,z,r\n7,small,0,0,0,1e-3\n3,large,1,0,0,2e-3\n9,small,2,0,0,1e-3\n");
   const Packing p = read_packing_csv(dir / "s.csv");
   REQUIRE(p.size() == 3);
   CHECK(p.species_names == std::vector<std::string>{"small", "large"});
@@ -78,15 +81,16 @@ TEST_CASE("packing CSV: species names in order of first appearance", "[io]") {
   CHECK(p.r[1] == 2e-3);
 }
 
-TEST_CASE("packing CSV: tolerant of column order, extra columns, blanks, comments, CRLF, BOM", "[io]") {
+TEST_CASE("packing CSV: tolerant of column order, extra columns, blanks, comments, CRLF, BOM",
+          "[io]") {
   test::files::TempDir dir;
   test::files::write_text(dir / "t.csv",
-                   "\xEF\xBB\xBF# written by hand\r\n"
-                   " r , z ,y,x, species ,note,id\r\n"
-                   "\r\n"
-                   "0.5, 3 ,2,1,\"L\",anything,+4\r\n"
-                   "# a comment between rows\n"
-                   "0.25,6,5,4,S,,5\n");
+                          "\xEF\xBB\xBF# written by hand\r\n"
+                          " r , z ,y,x, species ,note,id\r\n"
+                          "\r\n"
+                          "0.5, 3 ,2,1,\"L\",anything,+4\r\n"
+                          "# a comment between rows\n"
+                          "0.25,6,5,4,S,,5\n");
   const Packing p = read_packing_csv(dir / "t.csv");
   REQUIRE(p.size() == 2);
   CHECK(p.x[0] == Vec3(1, 2, 3));

@@ -16,9 +16,10 @@ namespace {
 /// What a legacy VTK POLYDATA reader sees: the points, the vertex cells and the point scalars.
 struct VtkPolyData {
   std::string version, title, encoding, dataset;
-  std::vector<double> points;           // 3 per point
+  std::vector<double> points;            // 3 per point
   std::vector<std::vector<long>> cells;  // VERTICES
-  std::map<std::string, std::pair<std::string, std::vector<double>>> scalars;  // name -> (type, values)
+  std::map<std::string, std::pair<std::string, std::vector<double>>>
+      scalars;  // name -> (type, values)
 };
 
 /// The next whitespace-separated word; the stream must have one.
@@ -107,7 +108,8 @@ TEST_CASE("VTK: legacy POLYDATA that a reader parses back to the same spheres", 
   CHECK(vtk.scalars.at("species").first == "int");
   for (std::size_t i = 0; i < p.size(); ++i) {
     CHECK(vtk.cells[i] == std::vector<long>{static_cast<long>(i)});  // one vertex per point
-    for (int k = 0; k < 3; ++k) CHECK(test::same_bits(vtk.points[3 * i + static_cast<std::size_t>(k)], p.x[i][k]));
+    for (int k = 0; k < 3; ++k)
+      CHECK(test::same_bits(vtk.points[3 * i + static_cast<std::size_t>(k)], p.x[i][k]));
     CHECK(test::same_bits(vtk.scalars.at("radius").second[i], p.r[i]));
     CHECK(test::same_bits(vtk.scalars.at("diameter").second[i], 2 * p.r[i]));  // doubling is exact
     CHECK(vtk.scalars.at("species").second[i] == p.species[i]);
