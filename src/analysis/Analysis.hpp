@@ -1,0 +1,54 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The one analysis pipeline, the same for every packer and for packings read from files:
+// each observable has its own compute (Fractions, Profiles, Contacts, Coordination, Windows,
+// Network, Parking); this runs them in order and returns plain structs (io/Report.cpp turns
+// them into report.json).
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "analysis/Coordination.hpp"
+#include "analysis/Fractions.hpp"
+#include "analysis/Network.hpp"
+#include "analysis/Parking.hpp"
+#include "analysis/Profiles.hpp"
+#include "analysis/Windows.hpp"
+#include "core/Packing.hpp"
+#include "scene/Scene.hpp"
+
+namespace beadpack {
+
+struct AnalysisResult {
+  std::size_t particles = 0;
+  std::vector<std::string> species_names;
+  double contact_gap = 0.0;       ///< m
+  double capillary_radius = 0.0;  ///< r_c of the window model, m (gap / 2 when a gap is given)
+  std::size_t contacts = 0;       ///< pairs at the gap
+  std::size_t exact_contacts = 0; ///< pairs at gap 0
+  PackingFractions fractions;
+  PlanarProfile profile;
+  RadialProfile radial;           ///< cylinders only (empty for a box)
+  Coordination coordination;      ///< at the gap
+  Coordination coordination_exact;
+  std::vector<std::pair<std::string, NetworkStats>> networks;  ///< "all", then "A-A" per species
+  Windows windows;
+  Parking parking;
+  Mixing mixing;
+};
+
+/// "<A>-<B>" from the species names (index `a`, `b`).
+std::string pair_name(const std::vector<std::string>& names, std::size_t a, std::size_t b);
+
+/// The capillary radius the window model uses: gap / 2 when a gap is given, else r_c.
+double window_front_radius(const AnalysisSettings& settings);
+
+/// Runs every compute on `packing` with `settings`; `seed` drives the parking trials.
+AnalysisResult analyze_packing(const Packing& packing, const AnalysisSettings& settings,
+                               std::uint64_t seed);
+
+}  // namespace beadpack

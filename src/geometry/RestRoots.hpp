@@ -1,0 +1,88 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Root isolation along a drop-and-roll path where no closed form is worth having (paths on the
+// cylinder wall: the gap is a smooth function with a few extrema). Used by geometry/RestPosition
+// and packers/deposition; Visscher & Bolsterli 1972, doi:10.1038/239504a0.
+
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace beadpack {
+
+/// A sign change of f on [lo, hi] (f(lo) = f_lo), bisected down to round-off of the parameter.
+template <class F>
+double bisect_sign_change(F&& f, double lo, double hi, double f_lo) {
+  for (int it = 0; it < 200 && hi - lo > 1e-15 * (1.0 + std::abs(lo)); ++it) {
+    const double mid = 0.5 * (lo + hi);
+    const double fm = f(mid);
+    if ((fm > 0.0) == (f_lo > 0.0)) {
+      lo = mid;
+      f_lo = fm;
+    } else {
+      hi = mid;
+    }
+  }
+  // The end on f_lo's side: a contact approached from the free side is reported within
+  // round-off before it happens, never after (no overlap).
+  return lo;
+}
+
+/// The extremum of f on [lo, hi] by golden-section search (the minimum when `minimum`).
+template <class F>
+double golden_extremum(F&& f, double lo, double hi, bool minimum) {
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double a = lo, b = hi;
+  double c = b - g * (b - a), d = a + g * (b - a);
+  double fc = f(c), fd = f(d);
+  for (int it = 0; it < 120 && b - a > 1e-14 * (1.0 + std::abs(a)); ++it) {
+    const bool left = minimum ? fc < fd : fc > fd;
+    if (left) {
+      b = d;
+      d = c;
+      fd = fc;
+      c = b - g * (b - a);
+      fc = f(c);
+    } else {
+      a = c;
+      c = d;
+      fc = fd;
+      d = a + g * (b - a);
+      fd = f(d);
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+/// The first s in [0, s_end] where the gap g(s) (> 0: clear) reaches 0, or +∞. Samples are
+/// dense at both ends (a contact right after the start, and the path's end where curves on
+/// the cylinder turn vertical); a sampled minimum is refined, so a gap that dips below zero
+/// between two samples is not missed. With `touching_at_start` the object touches at s = 0
+/// and the path moves off it: the first, tiny interval is not a contact.
+template <class G>
+double first_gap_zero(G&& g, double s_end, bool touching_at_start) {
+  constexpr int n = 32;
+  std::array<double, n + 2> s{};
+  std::array<double, n + 2> v{};
+  s[0] = 0.0;
+  s[1] = 1e-7 * s_end;
+  for (int k = 1; k <= n; ++k) {
+    const double u = static_cast<double>(k) / n;
+    s[static_cast<std::size_t>(k + 1)] = s_end * (0.5 - 0.5 * std::cos(std::acos(-1.0) * u));
+  }
+  for (std::size_t i = 0; i < s.size(); ++i) v[i] = g(s[i]);
+  if (!touching_at_start && v[0] <= 0.0) return 0.0;
+  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+    if (touching_at_start && i == 0) continue;
+    if (v[i] > 0.0 && v[i + 1] <= 0.0) return bisect_sign_change(g, s[i], s[i + 1], v[i]);
+    if (i >= 1 && v[i] > 0.0 && v[i] < v[i - 1] && v[i] <= v[i + 1]) {
+      const double m = golden_extremum(g, s[i - 1], s[i + 1], true);
+      if (g(m) <= 0.0) return bisect_sign_change(g, s[i - 1], m, v[i - 1]);
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+}  // namespace beadpack
