@@ -1,14 +1,203 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
+// Geometric sequential deposition: Visscher & Bolsterli, Nature 239 (1972) 504,
+// doi:10.1038/239504a0, with Jodrey & Tory's refinements (Simulation 32 (1979) 1,
+// doi:10.1177/003754977903200102): the lowest of `trials` drops is kept ("tapping").
 #include "packers/deposition/Deposition.hpp"
 
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <optional>
+
 #include "core/Errors.hpp"
+#include "core/Invariants.hpp"
+#include "packers/deposition/Depositor.hpp"
+#include "packers/deposition/SensorFraction.hpp"
+#include "scene/Population.hpp"
 
 namespace beadpack {
 
-// Placeholder until the deposition packer lands (its issue): the command line reports it as not built.
-RunResult run_deposition(const Scene&, std::uint64_t, Progress&) {
-  throw InputError("method 'deposition' is not built yet in this version of beadpack");
+namespace {
+
+void validate(const Scene& scene, double d_max) {
+  const auto& s = scene.deposition;
+  if (s.trials < 1) {
+    throw InputError("deposition.trials = " + std::to_string(s.trials) + " must be at least 1");
+  }
+  if (s.max_rolls < 1) {
+    throw InputError("deposition.max_rolls = " + std::to_string(s.max_rolls) + " must be at least 1");
+  }
+  const Container& c = scene.container;
+  if (c.is_cylinder()) {
+    if (!(c.diameter > d_max)) {
+      throw InputError("container.diameter = " + format_value(c.diameter) +
+                       " m must exceed the largest bead diameter " + format_value(d_max) + " m for deposition");
+    }
+    return;
+  }
+  if (c.periodic[2]) {
+    throw InputError("container.periodic = [.., .., true] is not allowed for deposition: spheres settle on the base z = 0");
+  }
+  for (int a = 0; a < 2; ++a) {
+    const bool periodic = c.periodic[static_cast<std::size_t>(a)];
+    // A periodic side shorter than three diameters would let a sphere touch two images of
+    // one neighbour; a walled side must hold one sphere.
+    const double need = periodic ? 3.0 * d_max : d_max;
+    if (!(c.size[a] > need)) {
+      throw InputError(std::string("container.size[") + std::to_string(a) + "] = " + format_value(c.size[a]) +
+                       " m is too small for deposition: at least " + format_value(need) + " m (" +
+                       (periodic ? "three largest diameters on a periodic side" : "one largest diameter") + ")");
+    }
+  }
+}
+
+// Independent check of a rest: every listed support touches the sphere in the final packing
+// and its weight lies in the cone of their contact normals (the base alone holds a sphere).
+bool is_supported(const Vec3& p, double r, const DropResult& rest, const Depositor& dep,
+                  const Container& container) {
+  std::array<Vec3, 8> n{};
+  int m = 0;
+  const double tol = 1e-8 * r;
+  for (int k = 0; k < rest.support_count; ++k) {
+    const Support& s = rest.supports[static_cast<std::size_t>(k)];
+    Vec3 normal;
+    double gap = 0.0;
+    if (s.kind == Support::Kind::Base) {
+      if (std::abs(p.z() - r) > tol) return false;
+      return true;
+    }
+    if (s.kind == Support::Kind::Sphere) {
+      const Vec3 d = dep.domain().minimum_image(p - dep.centres()[s.index]);
+      gap = d.norm() - r - dep.radii()[s.index];
+      normal = d.normalized();
+    } else if (s.index == 4) {
+      const double h = std::hypot(p.x(), p.y());
+      gap = container.radius() - r - h;
+      normal = Vec3(-p.x() / h, -p.y() / h, 0.0);
+    } else {
+      const int axis = static_cast<int>(s.index / 2);
+      const bool upper = s.index % 2 == 1;
+      gap = upper ? container.size[axis] - r - p[axis] : p[axis] - r;
+      normal = (upper ? -1.0 : 1.0) * Vec3::Unit(axis);
+    }
+    if (std::abs(gap) > tol) return false;
+    n[static_cast<std::size_t>(m++)] = normal;
+  }
+  const Vec3 up = Vec3::UnitZ();
+  const double eps = 1e-9;
+  for (int a = 0; a < m; ++a) {
+    for (int b = a + 1; b < m; ++b) {
+      for (int c = b + 1; c < m; ++c) {
+        Eigen::Matrix3d N;
+        N.col(0) = n[static_cast<std::size_t>(a)];
+        N.col(1) = n[static_cast<std::size_t>(b)];
+        N.col(2) = n[static_cast<std::size_t>(c)];
+        if (std::abs(N.determinant()) < 1e-12) continue;
+        const Vec3 f = N.partialPivLu().solve(up);
+        if (f.minCoeff() >= -eps) return true;
+      }
+      // Two supports: an equilibrium when the weight lies in their plane (a groove's bottom).
+      const Vec3& na = n[static_cast<std::size_t>(a)];
+      const Vec3& nb = n[static_cast<std::size_t>(b)];
+      const double cab = na.dot(nb);
+      const double den = 1.0 - cab * cab;
+      if (den < 1e-12) continue;
+      const double fa = (na.z() - cab * nb.z()) / den;
+      const double fb = (nb.z() - cab * na.z()) / den;
+      if (fa >= -eps && fb >= -eps && (fa * na + fb * nb - up).norm() < 1e-9) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+RunResult run_deposition(const Scene& scene, std::uint64_t seed, Progress& progress) {
+  const auto t_start = std::chrono::steady_clock::now();
+  const std::size_t count = planned_count(scene);
+  const Population pop = draw_population(scene, seed, count);
+  double d_min = pop.diameter.empty() ? scene.smallest_diameter() : pop.diameter[0];
+  double d_max = d_min;
+  double solid = 0.0;
+  for (double d : pop.diameter) {
+    d_min = std::min(d_min, d);
+    d_max = std::max(d_max, d);
+    solid += d * d * d * std::numbers::pi / 6.0;
+  }
+  validate(scene, d_max);
+
+  const Container& container = scene.container;
+  // Sizes the grid's height; a loose guess is enough (taller beds only fill the top cells).
+  const double bed_guess = solid / (0.5 * container.cross_section());
+  Depositor dep(container, 0.5 * d_min, 0.5 * d_max, bed_guess, scene.deposition.max_rolls);
+  Rng positions = Rng::stream(seed, Stream::Positions);
+
+  RunResult result;
+  Packing& packing = result.packing;
+  packing.container = container;
+  for (const auto& s : scene.species) packing.species_names.push_back(s.name);
+  packing.reserve(pop.size());
+  std::vector<DropResult> rests;
+  rests.reserve(pop.size());
+
+  auto last_report = t_start;
+  std::int64_t supports_total = 0;
+  for (std::size_t i = 0; i < pop.size(); ++i) {
+    const double r = 0.5 * pop.diameter[i];
+    std::optional<DropResult> best;
+    for (int t = 0; t < scene.deposition.trials; ++t) {
+      const auto xy = dep.random_start(positions, r);
+      DropResult rest = dep.drop(xy[0], xy[1], r);
+      if (!best || rest.centre.z() < best->centre.z()) best = rest;
+    }
+    dep.add(best->centre, r);
+    packing.add(best->centre, r, pop.species[i]);
+    supports_total += best->support_count;
+    rests.push_back(*best);
+    if ((i & 1023) == 0) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_report > std::chrono::milliseconds(250)) {
+        last_report = now;
+        const double wall = std::chrono::duration<double>(now - t_start).count();
+        ProgressState state;
+        state.phase = "depositing";
+        state.done = static_cast<double>(i + 1);
+        state.total = static_cast<double>(pop.size());
+        state.unit = "spheres";
+        state.rate = state.done / wall;
+        state.rate_unit = "spheres/s";
+        state.eta_s = (state.total - state.done) / state.rate;
+        progress.update(state);
+      }
+    }
+  }
+  const double place_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+
+  std::int64_t unstable = 0;
+  for (std::size_t i = 0; i < packing.size(); ++i) {
+    if (!is_supported(packing.x[i], packing.r[i], rests[i], dep, container)) ++unstable;
+  }
+  const SensorFraction sensor = sensor_fraction(packing, scene.analysis.sensor_inset);
+
+  RunInfo& info = result.info;
+  info.method = "deposition";
+  info.packing_fraction = sensor.phi;
+  info.max_overlap_rel = max_overlap_rel(packing);
+  info.particles_lost = 0;
+  const auto n = static_cast<double>(packing.size());
+  info.set("spheres", static_cast<std::int64_t>(packing.size()));
+  info.set("spheres_per_s", place_s > 0.0 ? n / place_s : 0.0);
+  info.set("unstable_count", unstable);
+  info.set("mean_supports", n > 0 ? static_cast<double>(supports_total) / n : 0.0);
+  info.set("packing_fraction_kind", std::string(sensor.global ? "global" : "sensor"));
+  info.set("bed_top", sensor.bed_top);
+  info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  progress.finish();
+  return result;
 }
 
 }  // namespace beadpack
