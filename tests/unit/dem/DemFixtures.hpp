@@ -42,9 +42,9 @@ inline Scene small_pour(std::size_t count = 60, double diameter = 0.012, double 
 }
 
 /// Solver constants for hand-built contacts: one material, no walls in reach (a box of
-/// `box` m on each side), gravity `g`.
+/// `box` m on each side, small: the cell grid spans it), gravity `g`.
 inline dem::SolverConfig contact_config(const Material& m, double r, double dt, const Vec3& g,
-                                        double box = 1.0) {
+                                        double box = 0.05) {
   dem::SolverConfig c;
   c.model = dem::make_contact_model(m);
   c.container = Container::box(Vec3(box, box, box));
