@@ -146,8 +146,9 @@ LammpsDump read_lammps_dump_frame(const std::filesystem::path& path,
     if (!file.next_line(line)) break;
     if (is_blank(line)) continue;
     if (!is_item(line)) {
-      file.fail("expected an 'ITEM:' line, found " + quote_token(trim(line)) +
-                (any_frame || frame_line ? std::string() : std::string(": not a LAMMPS dump")));
+      file.fail(
+          "expected an 'ITEM:' line, found " + quote_token(trim(line)) +
+          (any_frame || frame_line != 0 ? std::string() : std::string(": not a LAMMPS dump")));
     }
     if (frame_line == 0) frame_line = file.line_number();
     const auto item = trim(trim(line).substr(5));
@@ -186,7 +187,9 @@ LammpsDump read_lammps_dump_frame(const std::filesystem::path& path,
       static constexpr std::array<char, 3> axis{'x', 'y', 'z'};
       for (std::size_t k = 0; k < 3; ++k) {
         const auto& values = data_line("BOX BOUNDS");
-        std::optional<double> lo, hi, tilt = 0.0;
+        std::optional<double> lo;
+        std::optional<double> hi;
+        std::optional<double> tilt = 0.0;
         if (values.size() == per_line) {
           lo = parse_finite(values[0]);
           hi = parse_finite(values[1]);

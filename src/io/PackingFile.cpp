@@ -84,10 +84,10 @@ bool TextFile::next_line(std::string_view& line) {
   if (m_offset >= m_text.size()) return false;
   const char* start = m_text.data() + m_offset;
   const std::size_t left = m_text.size() - m_offset;
-  const void* newline = std::memchr(start, '\n', left);
-  const std::size_t length =
-      newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - start) : left;
-  m_offset += length + (newline ? 1 : 0);
+  const auto* newline = static_cast<const char*>(std::memchr(start, '\n', left));
+  const bool terminated = newline != nullptr;
+  const std::size_t length = terminated ? static_cast<std::size_t>(newline - start) : left;
+  m_offset += length + (terminated ? 1 : 0);
   ++m_line;
   line = std::string_view(start, length);
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
@@ -184,7 +184,7 @@ void check_unique_ids(const TextFile& file, const std::vector<std::int64_t>& ids
   std::vector<char> seen(ids.size() + 1, 0);
   bool dense = true;
   for (const auto id : ids) {
-    if (id < 1 || id > n || seen[static_cast<std::size_t>(id)]) {
+    if (id < 1 || id > n || seen[static_cast<std::size_t>(id)] != 0) {
       dense = false;
       break;
     }
