@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 
 #include "io/LammpsDump.hpp"
@@ -197,4 +198,40 @@ TEST_CASE("LAMMPS dump writer: header items, periodic flags and a box around eve
   cylinder.species_names = {"A"};
   cylinder.add(Vec3(0, 0, 0.001), 0.001, 0);
   CHECK_THAT(packing_to_dump(cylinder), Contains("ff ff ff\n-0.009 0.009\n-0.009 0.009\n0 0.05\n"));
+}
+
+TEST_CASE("LAMMPS dump: LIGGGHTS 3.8 reads our dump and writes back the same spheres", "[io]") {
+  if (std::system("command -v liggghts > /dev/null 2>&1") != 0) {
+    WARN("liggghts is not installed: the interoperability check is skipped");
+    return;
+  }
+  test::files::TempDir dir;
+  Rng rng(2718);
+  Packing p;
+  p.container = Container::cylinder(0.018, 0.02);
+  p.species_names = {"L", "S"};
+  for (int i = 0; i < 50; ++i) {
+    const double angle = rng.uniform(0.0, 6.283185307179586);
+    const double radius = 0.008 * std::sqrt(rng.uniform());
+    p.add(Vec3(radius * std::cos(angle), radius * std::sin(angle), rng.uniform(0.001, 0.019)),
+          rng.uniform(0.0005, 0.001), static_cast<std::uint16_t>(rng.below(2)));
+  }
+  write_lammps_dump(dir / "ours.dump", p, 0);
+  // LIGGGHTS takes the box from the dump; %.17g writes every double so that it reads back
+  // to the same bits.
+  test::files::write_text(
+      dir / "in.read",
+      "atom_style granular\natom_modify map array\nboundary f f f\nunits si\n"
+      "region reg block -0.01 0.01 -0.01 0.01 0 0.02 units box\ncreate_box 2 reg\n"
+      "read_dump ours.dump 0 x y z radius box yes add yes\n"
+      "write_dump all custom back.dump id type x y z radius modify format "
+      "\"%d %d %.17g %.17g %.17g %.17g\"\n");
+  const std::string command =
+      "cd '" + dir.path().string() + "' && liggghts -in in.read > liggghts.out 2>&1";
+  REQUIRE(std::system(command.c_str()) == 0);
+  const auto back = read_lammps_dump_frame(dir / "back.dump", p.species_names);
+  CHECK(back.lower == Vec3(-0.009, -0.009, 0.0));
+  CHECK(back.upper.z() == 0.02);
+  // "add yes" gives new ids 1..N in snapshot order, as ours were.
+  CHECK(test::same_spheres(back.packing, p));
 }
