@@ -1,10 +1,23 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
+// `beadpack analyze PACKING [--scene S | --container cylinder:D,H | box:LX,LY,LZ] [--gap M]
+// [--out report.json]`: the analysis of run's report.json for a packing from any code.
+#include <cmath>
+#include <iostream>
 #include <memory>
+#include <optional>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "app/Commands.hpp"
 #include "core/Errors.hpp"
+#include "core/Invariants.hpp"
+#include "core/Version.hpp"
+#include "io/AtomicFile.hpp"
+#include "io/PackingFile.hpp"
+#include "io/Report.hpp"
+#include "scene/SceneFile.hpp"
 
 namespace beadpack::app {
 
@@ -13,9 +26,90 @@ struct AnalyzeArgs {
   std::string packing;
   std::string scene;
   std::string container;
-  double gap = -1.0;
+  double gap = 0.0;
+  std::uint64_t seed = 1;
   std::string out;
+  CLI::Option* gap_option = nullptr;
 };
+
+// "cylinder:D,H" or "box:LX,LY,LZ" (metres, each > 0).
+Container parse_container(const std::string& text) {
+  const std::string allowed = "allowed: cylinder:D,H or box:LX,LY,LZ with lengths in metres > 0";
+  auto fail = [&](const std::string& why) -> Container {
+    throw InputError("--container '" + text + "': " + why + " (" + allowed + ")");
+  };
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) return fail("no ':' after the shape");
+  const std::string shape = text.substr(0, colon);
+  std::vector<double> values;
+  std::stringstream list(text.substr(colon + 1));
+  std::string item;
+  while (std::getline(list, item, ',')) {
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      return fail("'" + item + "' is not a number");
+    }
+    if (used != item.size()) return fail("'" + item + "' is not a number");
+    if (!std::isfinite(v) || !(v > 0.0)) return fail("length " + item + " must be finite and > 0");
+    values.push_back(v);
+  }
+  if (shape == "cylinder") {
+    if (values.size() != 2) return fail("a cylinder takes 2 lengths, got " + std::to_string(values.size()));
+    return Container::cylinder(values[0], values[1]);
+  }
+  if (shape == "box") {
+    if (values.size() != 3) return fail("a box takes 3 lengths, got " + std::to_string(values.size()));
+    return Container::box(Vec3(values[0], values[1], values[2]));
+  }
+  return fail("unknown shape '" + shape + "'");
+}
+
+int analyze(const AnalyzeArgs& args) {
+  if (args.scene.empty() && args.container.empty()) {
+    throw InputError("beadpack analyze " + args.packing +
+                     ": give the vessel with --scene SCENE.toml or --container cylinder:D,H | box:LX,LY,LZ");
+  }
+  std::optional<Scene> scene;
+  std::vector<std::string> type_names;
+  if (!args.scene.empty()) {
+    scene = load_scene(args.scene);
+    for (const auto& s : scene->species) type_names.push_back(s.name);
+  }
+  Packing packing = read_packing_file(args.packing, type_names);
+  packing.container = args.container.empty() ? scene->container : parse_container(args.container);
+  check_packing(packing, args.packing);
+
+  AnalysisSettings settings = scene ? scene->analysis : AnalysisSettings{};
+  if (args.gap_option->count() > 0) {
+    if (!std::isfinite(args.gap) || args.gap < 0.0) {
+      throw InputError("--gap " + format_value(args.gap) + ": the contact gap must be a length >= 0 (metres)");
+    }
+    settings.gap = args.gap;
+  }
+  nlohmann::json report = analysis_report(packing, settings, args.seed);
+  report["input"] = args.packing;
+  if (!args.scene.empty()) report["scene"] = args.scene;
+  report["revision"] = std::string(git_revision());
+  report["max_overlap_rel"] = max_overlap_rel(packing);
+  report["max_wall_overlap_rel"] = max_wall_overlap_rel(packing);
+  const std::string text = report.dump(2) + "\n";
+  if (args.out.empty()) {
+    std::cout << text;
+    return 0;
+  }
+  write_file_atomic(args.out, text);
+  auto value = [&](const nlohmann::json& j) { return j.is_number() ? format_value(j.get<double>()) : std::string("-"); };
+  std::cout << args.packing << ": " << packing.size() << " particles; phi global "
+            << value(report["packing_fraction"]["global"]) << ", sensor "
+            << value(report["packing_fraction"]["sensor"]) << "; mean CN "
+            << value(report["coordination"]["all"]["mean"]) << " (gap " << format_value(settings.contact_gap())
+            << " m), exact " << value(report["coordination_exact"]["all"]["mean"]) << "\n"
+            << "report: " << args.out << "\n";
+  return 0;
+}
 }  // namespace
 
 void add_analyze_command(CLI::App& cli, Action& chosen) {
@@ -24,10 +118,11 @@ void add_analyze_command(CLI::App& cli, Action& chosen) {
   cmd->add_option("PACKING", args->packing, "packing.csv or a LAMMPS/LIGGGHTS dump")->required();
   cmd->add_option("--scene", args->scene, "Scene file giving the container and analysis settings");
   cmd->add_option("--container", args->container, "cylinder:D,H or box:LX,LY,LZ (metres)");
-  cmd->add_option("--gap", args->gap, "Contact gap, metres (overrides the scene)");
-  cmd->add_option("--out", args->out, "Write report.json here");
+  args->gap_option = cmd->add_option("--gap", args->gap, "Contact gap, metres (overrides the scene)");
+  cmd->add_option("--seed", args->seed, "Seed of the parking-number trials (default 1)");
+  cmd->add_option("--out", args->out, "Write report.json here (default: print it)");
   cmd->callback([&chosen, args] {
-    chosen = [args]() -> int { throw InputError("'beadpack analyze' is not built yet"); };
+    chosen = [args]() -> int { return analyze(*args); };
   });
 }
 
