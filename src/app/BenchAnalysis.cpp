@@ -1,11 +1,131 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
+// `beadpack bench analysis`: the whole analysis (exact sensor volume, planar and radial
+// profiles, contacts at the 30 µm gap and at 0, coordination, Boost.Graph networks, windows,
+// parking check) of a 10^6-sphere packing; issue 6 asks for < 10 s. --quick: 10^5.
+//
+// The packing is built here, not by a packer, so that the figure measures the analysis only:
+// a binary bed (L 2.25 mm, and 30 % of the sites holding S beads of a third of the size) on a
+// jittered FCC lattice in a cylinder about as tall as wide; L neighbours sit within a few
+// micrometres of touching, so most pairs are contacts at the 30 µm gap, as in a real bed.
+#include <chrono>
+#include <ctime>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <numbers>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "analysis/Analysis.hpp"
+#include "analysis/Contacts.hpp"
 #include "app/Bench.hpp"
-#include "core/Errors.hpp"
+#include "core/Rng.hpp"
+#include "io/AtomicFile.hpp"
+#include "io/Report.hpp"
 
 namespace beadpack::app {
 
-// Placeholder until the analysis benchmark lands with its issue.
-int bench_analysis(const BenchOptions&) { throw InputError("'beadpack bench analysis' is not built yet"); }
+namespace {
+
+constexpr double d_large = 2.25e-3;  // m
+
+Packing bench_packing(std::size_t target) {
+  // FCC at a = √2·d holds 4 sites per a³; a cylinder of height = diameter = D holds
+  // (π/4) D³ · 4/a³ sites.
+  const double a = std::sqrt(2.0) * d_large * 1.002;
+  const double diameter = std::cbrt(static_cast<double>(target) * a * a * a / std::numbers::pi);
+  const double radius = 0.5 * diameter;
+  Packing p;
+  p.container = Container::cylinder(diameter, 1.5 * diameter);
+  p.species_names = {"L", "S"};
+  p.reserve(target);
+  Rng rng = Rng::stream(1, Stream::Positions);
+  const int n = static_cast<int>(std::ceil(diameter / a)) + 1;
+  const Vec3 basis[4] = {Vec3(0, 0, 0), Vec3(0.5, 0.5, 0), Vec3(0.5, 0, 0.5), Vec3(0, 0.5, 0.5)};
+  const double jitter = 0.001 * d_large;
+  for (int k = 0; k < 2 * n && p.size() < target; ++k) {
+    for (int j = -n; j <= n && p.size() < target; ++j) {
+      for (int i = -n; i <= n && p.size() < target; ++i) {
+        for (const Vec3& b : basis) {
+          Vec3 x = a * (Vec3(i, j, k) + b) + Vec3(0, 0, 0.5 * d_large);
+          x += jitter * Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+          if (std::hypot(x.x(), x.y()) > radius - 0.5 * d_large) continue;
+          const bool small = rng.uniform() < 0.3;
+          p.add(x, small ? d_large / 6.0 : 0.5 * d_large, small ? 1 : 0);
+          if (p.size() == target) break;
+        }
+      }
+    }
+  }
+  return p;
+}
+
+// Wall and CPU time of one step: the machine is shared, so CPU seconds are the steadier
+// figure; the target is judged on wall time.
+struct Clock {
+  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+  std::clock_t cpu = std::clock();
+  double wall_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count(); }
+  double cpu_s() const { return static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC; }
+};
+
+}  // namespace
+
+int bench_analysis(const BenchOptions& options) {
+  const std::size_t target = options.quick ? 100'000 : 1'000'000;
+  const Packing packing = bench_packing(target);
+  AnalysisSettings settings;
+  settings.gap = 30e-6;
+
+  nlohmann::json figures;
+  figures["particles"] = packing.size();
+  std::cout << "analysis of a " << packing.size() << "-sphere binary bed (jittered FCC in a "
+            << std::setprecision(3) << packing.container.diameter * 1e3 << " mm cylinder), 1 thread\n";
+  std::cout << std::left << std::setw(34) << "step" << std::right << std::setw(10) << "wall s"
+            << std::setw(10) << "cpu s" << "\n";
+  double total = 0.0;
+  auto row = [&](const std::string& name, const Clock& c) {
+    const double wall = c.wall_s();
+    const double cpu = c.cpu_s();
+    std::cout << std::left << std::setw(34) << name << std::right << std::fixed << std::setprecision(3)
+              << std::setw(10) << wall << std::setw(10) << cpu << "\n";
+    figures["wall_s"][name] = wall;
+    figures["cpu_s"][name] = cpu;
+    return wall;
+  };
+
+  Clock clock;
+  const PackingFractions f = compute_packing_fractions(packing, settings.sensor_inset);
+  row("fractions (exact sensor volume)", clock);
+  clock = Clock{};
+  const PlanarProfile profile = planar_profile(packing, container_region(packing.container, f.fill_height),
+                                               f.fill_height, 0.5 * packing.min_radius(),
+                                               f.sensor_region.lower.z(), f.sensor_region.upper.z());
+  row("planar profile", clock);
+  clock = Clock{};
+  const Contacts contacts = find_contacts(packing, *settings.gap);
+  row("contacts (neighbour grid)", clock);
+  clock = Clock{};
+  const NetworkStats net = compute_network(packing, contacts, std::nullopt, f.sensor_region);
+  row("network all (Boost.Graph)", clock);
+  clock = Clock{};
+  const AnalysisResult result = analyze_packing(packing, settings, 1);
+  total = row("full analysis (every compute)", clock);
+  clock = Clock{};
+  const nlohmann::json report = analysis_report(packing, settings, 1);
+  row("full analysis + report.json", clock);
+
+  std::cout << std::defaultfloat << std::setprecision(6) << "phi sensor " << f.sensor << ", contacts "
+            << contacts.size() << ", mean CN " << result.coordination.all.mean << ", clusters "
+            << net.components << ", profile planes " << profile.z.size() << "\n";
+  const bool pass = total < 10.0;
+  if (!options.quick) std::cout << "target: full analysis < 10 s: " << (pass ? "met" : "NOT met") << "\n";
+  figures["full_analysis_s"] = total;
+  figures["target_s"] = 10.0;
+  if (!options.out.empty()) write_file_atomic(options.out, figures.dump(2) + "\n");
+  return 0;
+}
 
 }  // namespace beadpack::app
