@@ -1,26 +1,188 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
+//
+// beadpack compare SCENE --methods dem,deposition,ls --seeds K --out DIR
+// Runs every method K times (seed k = stats::derived_seed(--seed, k), k = 1..K, the same
+// seeds for every method) into DIR/<method>/seed-<k>/, then writes DIR/compare.json and
+// DIR/compare.md: per metric, mean ± sd per method and each method's difference from dem
+// (or the first method when dem is absent) with Welch and KS p-values; wall time per method.
+#include <iostream>
 #include <memory>
+#include <set>
+#include <sstream>
 #include <string>
+#include <vector>
 
+#include "app/Batch.hpp"
 #include "app/Commands.hpp"
 #include "core/Errors.hpp"
+#include "core/Version.hpp"
+#include "io/AtomicFile.hpp"
+#include "scene/SceneFile.hpp"
+#include "stats/Compare.hpp"
 
 namespace beadpack::app {
 
+namespace {
+
+struct CompareArgs {
+  std::string scene;
+  std::string methods = "dem,deposition,ls";
+  int seeds = 5;
+  std::uint64_t seed = 1;
+  std::string out = "compare";
+  std::vector<std::string> overrides;
+  unsigned threads = 0;
+  bool quiet = false;
+};
+
+std::vector<Method> parse_methods(const std::string& list) {
+  std::vector<Method> methods;
+  std::set<std::string> seen;
+  std::stringstream ss(list);
+  for (std::string name; std::getline(ss, name, ',');) {
+    if (name.empty()) continue;
+    if (!seen.insert(name).second) throw InputError("--methods " + list + ": '" + name + "' is listed twice");
+    methods.push_back(parse_method(name));
+  }
+  if (methods.empty()) throw InputError("--methods '" + list + "': name at least one of dem, deposition, ls");
+  return methods;
+}
+
+int compare_command(const CompareArgs& args) {
+  const Scene scene = load_scene(args.scene, args.overrides);
+  const std::vector<Method> methods = parse_methods(args.methods);
+  const std::filesystem::path out(args.out);
+  ensure_directory(out);
+
+  std::vector<std::uint64_t> seeds;
+  for (int k = 1; k <= args.seeds; ++k) seeds.push_back(stats::derived_seed(args.seed, static_cast<std::size_t>(k)));
+  std::vector<BatchJob> jobs;
+  for (std::size_t m = 0; m < methods.size(); ++m) {
+    const std::string name(method_name(methods[m]));
+    for (std::size_t k = 0; k < seeds.size(); ++k) {
+      const std::string folder = "seed-" + std::to_string(k + 1);
+      jobs.push_back({&scene, methods[m], seeds[k], out / name / folder, m, name + " " + folder});
+    }
+  }
+  const unsigned threads = batch_threads(jobs.size(), args.threads);
+  if (!args.quiet) {
+    std::cerr << "compare " << scene.name << ": " << methods.size() << " method(s) x " << seeds.size()
+              << " seed(s) on " << threads << " thread(s)\n";
+  }
+  const std::vector<BatchOutcome> outcomes = run_batch(jobs, threads, args.quiet);
+
+  // Gather per method; a skipped method leaves the comparison with its reason.
+  std::vector<stats::MethodSamples> samples;
+  nlohmann::json method_json = nlohmann::json::array();
+  std::size_t failed_runs = 0;
+  for (std::size_t m = 0; m < methods.size(); ++m) {
+    const std::string name(method_name(methods[m]));
+    stats::MethodSamples s;
+    s.method = name;
+    nlohmann::json failed = nlohmann::json::array();
+    std::string skipped;
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      if (jobs[i].group != m) continue;
+      const auto& o = outcomes[i];
+      if (o.status == BatchOutcome::Status::Skipped) {
+        skipped = o.message;
+      } else if (o.status == BatchOutcome::Status::Failed) {
+        failed.push_back({{"seed", jobs[i].seed}, {"dir", jobs[i].dir.string()}, {"message", o.message}});
+        ++failed_runs;
+      } else {
+        s.wall_s.push_back(o.wall_s);
+        for (const auto& [metric, value] : o.metrics) s.metrics[metric].push_back(value);
+      }
+    }
+    nlohmann::json mj = {{"name", name}, {"runs", s.wall_s.size()}, {"failed", failed}};
+    mj["skipped"] = skipped.empty() ? nlohmann::json(nullptr) : nlohmann::json(skipped);
+    method_json.push_back(mj);
+    if (skipped.empty() && !s.wall_s.empty()) samples.push_back(std::move(s));
+  }
+  if (samples.empty()) {
+    std::string why;
+    for (const auto& mj : method_json) {
+      why += "\n  " + mj["name"].get<std::string>() + ": " +
+             (mj["skipped"].is_null() ? std::string("every run failed") : mj["skipped"].get<std::string>());
+    }
+    throw InputError("compare " + args.scene + ": no method produced a run:" + why);
+  }
+
+  const stats::Comparison c = stats::compare(samples, stats::default_reference(samples));
+  nlohmann::json j;
+  j["scene_file"] = args.scene;
+  j["scene"] = nlohmann::json::parse(scene_to_json(scene));
+  j["revision"] = std::string(git_revision());
+  j["base_seed"] = args.seed;
+  j["seeds"] = seeds;
+  j["reference"] = c.methods[c.reference];
+  for (auto& mj : method_json) {
+    for (std::size_t i = 0; i < c.methods.size(); ++i) {
+      if (c.methods[i] == mj["name"]) mj["wall_s"] = summary_json(c.wall_s[i]);
+    }
+  }
+  j["methods"] = method_json;
+  nlohmann::json metrics = nlohmann::json::object();
+  for (const auto& row : c.metrics) {
+    nlohmann::json r = nlohmann::json::object();
+    for (std::size_t i = 0; i < c.methods.size(); ++i) {
+      nlohmann::json entry = summary_json(row.per_method[i]);
+      if (i != c.reference && !entry.is_null() && row.per_method[c.reference].n > 0) {
+        entry["difference"] = row.vs_reference[i].difference;
+        entry["welch_p"] = p_json(row.vs_reference[i].welch_p);
+        entry["ks_p"] = p_json(row.vs_reference[i].ks_p);
+      }
+      r[c.methods[i]] = entry;
+    }
+    metrics[row.metric] = r;
+  }
+  j["metrics"] = metrics;
+  write_file_atomic(out / "compare.json", j.dump(2) + "\n");
+
+  std::ostringstream title;
+  title << "compare: " << scene.name << " (" << seeds.size() << " seeds from base seed " << args.seed
+        << ", revision " << git_revision() << ")";
+  std::string md = stats::comparison_markdown(c, title.str());
+  std::string notes;
+  for (const auto& mj : method_json) {
+    if (!mj["skipped"].is_null()) notes += "- " + mj["name"].get<std::string>() + " skipped: " + mj["skipped"].get<std::string>() + "\n";
+    for (const auto& f : mj["failed"]) {
+      notes += "- " + mj["name"].get<std::string>() + " seed " + std::to_string(f["seed"].get<std::uint64_t>()) +
+               " failed: " + f["message"].get<std::string>() + "\n";
+    }
+  }
+  if (!notes.empty()) md += "\n## Runs left out\n\n" + notes;
+  write_file_atomic(out / "compare.md", md);
+  if (!args.quiet) {
+    for (const auto& mj : method_json) {
+      if (!mj["skipped"].is_null()) std::cerr << "compare: " << mj["name"].get<std::string>() << " skipped (" << mj["skipped"].get<std::string>() << ")\n";
+    }
+    std::cerr << "compare: " << c.methods.size() << " method(s), " << c.metrics.size() << " metrics -> "
+              << (out / "compare.json").string() << ", " << (out / "compare.md").string() << "\n";
+  }
+  if (failed_runs > 0) {
+    std::cerr << "compare: " << failed_runs << " run(s) failed (listed in compare.md)\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
 void add_compare_command(CLI::App& cli, Action& chosen) {
   auto* cmd = cli.add_subcommand("compare", "Run several methods over several seeds and compare");
-  auto scene = std::make_shared<std::string>();
-  auto methods = std::make_shared<std::string>("dem,deposition,ls");
-  auto seeds = std::make_shared<int>(5);
-  auto out = std::make_shared<std::string>("compare");
-  cmd->add_option("SCENE", *scene, "Scene file")->required();
-  cmd->add_option("--methods", *methods, "Comma-separated methods");
-  cmd->add_option("--seeds", *seeds, "Independent seeds per method")->check(CLI::PositiveNumber);
-  cmd->add_option("--out", *out, "Output folder");
-  cmd->callback([&chosen] {
-    chosen = []() -> int { throw InputError("'beadpack compare' is not built yet"); };
-  });
+  auto args = std::make_shared<CompareArgs>();
+  cmd->add_option("SCENE", args->scene, "Scene file")->required();
+  cmd->add_option("--methods", args->methods, "Comma-separated methods (default dem,deposition,ls)");
+  cmd->add_option("--seeds", args->seeds, "Independent seeds per method (default 5)")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", args->seed,
+                  "Base seed (default 1): run k of every method uses the k-th seed derived from it");
+  cmd->add_option("--out", args->out, "Output folder (default compare)");
+  cmd->add_option("--set", args->overrides, "Override a scene key: section.key=value (repeatable)");
+  cmd->add_option("--threads", args->threads, "Runs at once (default: one per core)")->check(CLI::Range(1, 256));
+  cmd->add_flag("--quiet", args->quiet, "No progress on stderr");
+  cmd->callback([&chosen, args] { chosen = [args] { return compare_command(*args); }; });
 }
 
 }  // namespace beadpack::app

@@ -1,22 +1,247 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
+//
+// beadpack sweep SWEEP.toml --out DIR
+// Runs the grid of a sweep file (format: scene/SweepFile.hpp) — every point × method × seed
+// into DIR/point-<i>/<method>/seed-<k>/ — and writes DIR/sweep.json (every metric's summary
+// per point and method) and DIR/sweep.csv (one row per point and method: the parameter
+// values, then mean and sd of each chosen metric).
+#include <algorithm>
+#include <iostream>
 #include <memory>
+#include <set>
+#include <sstream>
 #include <string>
+#include <vector>
 
+#include "app/Batch.hpp"
 #include "app/Commands.hpp"
 #include "core/Errors.hpp"
+#include "core/Version.hpp"
+#include "io/AtomicFile.hpp"
+#include "scene/SceneFile.hpp"
+#include "scene/SweepFile.hpp"
+#include "stats/Compare.hpp"
 
 namespace beadpack::app {
 
+namespace {
+
+struct SweepArgs {
+  std::string sweep;
+  std::string out = "sweep";
+  unsigned threads = 0;
+  bool quiet = false;
+};
+
+std::string csv_cell(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string csv_number(double v) { return format_value(v); }
+
+int sweep_command(const SweepArgs& args) {
+  const Sweep sweep = load_sweep(args.sweep);
+  std::vector<Method> methods;
+  for (const auto& m : sweep.methods) {
+    try {
+      methods.push_back(parse_method(m));
+    } catch (const InputError& e) {
+      throw InputError(args.sweep + ": methods: " + e.what());
+    }
+  }
+  const std::vector<SweepPoint> points = sweep.points();
+  // Every point's scene is read and validated before the first run starts.
+  std::vector<Scene> scenes;
+  scenes.reserve(points.size());
+  for (const auto& p : points) {
+    try {
+      scenes.push_back(load_scene(sweep.scene, p.overrides));
+    } catch (const InputError& e) {
+      throw InputError(args.sweep + ": point " + std::to_string(p.index) + ": " + e.what());
+    }
+  }
+  const std::filesystem::path out(args.out);
+  ensure_directory(out);
+  std::vector<std::uint64_t> seeds;
+  for (std::size_t k = 1; k <= sweep.seeds; ++k) seeds.push_back(stats::derived_seed(sweep.seed, k));
+
+  std::vector<BatchJob> jobs;
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    for (std::size_t m = 0; m < methods.size(); ++m) {
+      const std::string name(method_name(methods[m]));
+      for (std::size_t k = 0; k < seeds.size(); ++k) {
+        const std::string folder = "point-" + std::to_string(p);
+        jobs.push_back({&scenes[p], methods[m], seeds[k], out / folder / name / ("seed-" + std::to_string(k + 1)),
+                        m, folder + " " + name + " seed-" + std::to_string(k + 1)});
+      }
+    }
+  }
+  const unsigned threads = batch_threads(jobs.size(), args.threads);
+  if (!args.quiet) {
+    std::cerr << "sweep " << sweep.name << ": " << points.size() << " point(s) x " << methods.size()
+              << " method(s) x " << seeds.size() << " seed(s) on " << threads << " thread(s)\n";
+  }
+  const std::vector<BatchOutcome> outcomes = run_batch(jobs, threads, args.quiet);
+
+  // Per point and method: the metric samples of the runs that finished.
+  struct Cell {
+    stats::MethodSamples samples;
+    std::vector<std::string> failed;
+    std::string skipped;
+  };
+  std::vector<std::vector<Cell>> cells(points.size(), std::vector<Cell>(methods.size()));
+  std::set<std::string> all_metrics;
+  std::size_t failed_runs = 0;
+  std::size_t done_runs = 0;
+  std::size_t i = 0;
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    for (std::size_t m = 0; m < methods.size(); ++m) {
+      Cell& cell = cells[p][m];
+      cell.samples.method = std::string(method_name(methods[m]));
+      for (std::size_t k = 0; k < seeds.size(); ++k, ++i) {
+        const BatchOutcome& o = outcomes[i];
+        if (o.status == BatchOutcome::Status::Skipped) {
+          cell.skipped = o.message;
+        } else if (o.status == BatchOutcome::Status::Failed) {
+          cell.failed.push_back("seed " + std::to_string(jobs[i].seed) + ": " + o.message);
+          ++failed_runs;
+        } else {
+          ++done_runs;
+          cell.samples.wall_s.push_back(o.wall_s);
+          for (const auto& [name, value] : o.metrics) {
+            cell.samples.metrics[name].push_back(value);
+            all_metrics.insert(name);
+          }
+        }
+      }
+    }
+  }
+  if (done_runs == 0) {
+    std::string why;
+    for (std::size_t m = 0; m < methods.size(); ++m) {
+      why += "\n  " + std::string(method_name(methods[m])) + ": " +
+             (cells[0][m].skipped.empty() ? std::string("every run failed") : cells[0][m].skipped);
+    }
+    throw InputError(args.sweep + ": no run of the sweep finished:" + why);
+  }
+
+  nlohmann::json j;
+  j["name"] = sweep.name;
+  j["sweep_file"] = args.sweep;
+  j["scene_file"] = sweep.scene.string();
+  j["revision"] = std::string(git_revision());
+  j["base_seed"] = sweep.seed;
+  j["seeds"] = seeds;
+  j["methods"] = sweep.methods;
+  j["set"] = sweep.set;
+  nlohmann::json params = nlohmann::json::array();
+  for (const auto& p : sweep.parameters) {
+    nlohmann::json values = nlohmann::json::array();
+    for (const auto& v : p.values) values.push_back(v.toml);
+    params.push_back({{"key", p.key}, {"values", values}});
+  }
+  j["parameters"] = params;
+  nlohmann::json point_json = nlohmann::json::array();
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    nlohmann::json pj;
+    pj["index"] = p;
+    pj["overrides"] = points[p].overrides;
+    nlohmann::json values = nlohmann::json::object();
+    for (const auto& [column, text] : points[p].cells) values[column] = text;
+    pj["parameters"] = values;
+    pj["scene"] = nlohmann::json::parse(scene_to_json(scenes[p]));
+    nlohmann::json mj = nlohmann::json::object();
+    for (std::size_t m = 0; m < methods.size(); ++m) {
+      const Cell& cell = cells[p][m];
+      nlohmann::json c;
+      c["runs"] = cell.samples.wall_s.size();
+      c["failed"] = cell.failed;
+      c["skipped"] = cell.skipped.empty() ? nlohmann::json(nullptr) : nlohmann::json(cell.skipped);
+      c["wall_s"] = summary_json(stats::summarize(cell.samples.wall_s));
+      nlohmann::json metrics = nlohmann::json::object();
+      for (const auto& [name, values] : cell.samples.metrics) metrics[name] = summary_json(stats::summarize(values));
+      c["metrics"] = metrics;
+      mj[cell.samples.method] = c;
+    }
+    pj["methods"] = mj;
+    point_json.push_back(pj);
+  }
+  j["points"] = point_json;
+  write_file_atomic(out / "sweep.json", j.dump(2) + "\n");
+
+  // sweep.csv: the chosen metrics (or all), mean and sd; empty cells where a run is missing.
+  const std::vector<std::string> columns =
+      sweep.metrics.empty() ? std::vector<std::string>(all_metrics.begin(), all_metrics.end()) : sweep.metrics;
+  for (const auto& name : sweep.metrics) {
+    if (!all_metrics.contains(name) && !args.quiet) {
+      std::cerr << "sweep: metric '" << name << "' (" << args.sweep << ": metrics) is in no report\n";
+    }
+  }
+  // Parameter columns: the union over the points in first-seen order (two values of one
+  // key may be tables with different entries); a point without one leaves it empty.
+  std::vector<std::string> parameter_columns;
+  for (const auto& p : points) {
+    for (const auto& [column, text] : p.cells) {
+      if (std::find(parameter_columns.begin(), parameter_columns.end(), column) == parameter_columns.end()) {
+        parameter_columns.push_back(column);
+      }
+    }
+  }
+  std::ostringstream csv;
+  csv << "point,method";
+  for (const auto& column : parameter_columns) csv << "," << csv_cell(column);
+  csv << ",runs";
+  for (const auto& name : columns) csv << "," << csv_cell(name + ".mean") << "," << csv_cell(name + ".sd");
+  csv << "\n";
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    for (std::size_t m = 0; m < methods.size(); ++m) {
+      const Cell& cell = cells[p][m];
+      csv << p << "," << cell.samples.method;
+      for (const auto& column : parameter_columns) {
+        csv << ",";
+        for (const auto& [c, text] : points[p].cells) {
+          if (c == column) csv << csv_cell(text);
+        }
+      }
+      csv << "," << cell.samples.wall_s.size();
+      for (const auto& name : columns) {
+        const auto it = cell.samples.metrics.find(name);
+        if (it == cell.samples.metrics.end() || it->second.empty()) {
+          csv << ",,";
+          continue;
+        }
+        const stats::Summary s = stats::summarize(it->second);
+        csv << "," << csv_number(s.mean) << "," << csv_number(s.sd);
+      }
+      csv << "\n";
+    }
+  }
+  write_file_atomic(out / "sweep.csv", csv.str());
+  if (!args.quiet) {
+    std::cerr << "sweep: " << done_runs << " run(s) -> " << (out / "sweep.json").string() << ", "
+              << (out / "sweep.csv").string() << "\n";
+  }
+  if (failed_runs > 0) {
+    std::cerr << "sweep: " << failed_runs << " run(s) failed (listed in sweep.json)\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
 void add_sweep_command(CLI::App& cli, Action& chosen) {
   auto* cmd = cli.add_subcommand("sweep", "Run a parameter sweep described by a sweep file");
-  auto sweep = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>("sweep");
-  cmd->add_option("SWEEP", *sweep, "Sweep file (TOML)")->required();
-  cmd->add_option("--out", *out, "Output folder");
-  cmd->callback([&chosen] {
-    chosen = []() -> int { throw InputError("'beadpack sweep' is not built yet"); };
-  });
+  auto args = std::make_shared<SweepArgs>();
+  cmd->add_option("SWEEP", args->sweep, "Sweep file (TOML)")->required();
+  cmd->add_option("--out", args->out, "Output folder (default sweep)");
+  cmd->add_option("--threads", args->threads, "Runs at once (default: one per core)")->check(CLI::Range(1, 256));
+  cmd->add_flag("--quiet", args->quiet, "No progress on stderr");
+  cmd->callback([&chosen, args] { chosen = [args] { return sweep_command(*args); }; });
 }
 
 }  // namespace beadpack::app

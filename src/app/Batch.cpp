@@ -1,0 +1,173 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+#include "app/Batch.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "app/RunPipeline.hpp"
+#include "core/Errors.hpp"
+#include "stats/Compare.hpp"
+
+namespace beadpack::app {
+
+namespace {
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+void flatten(const nlohmann::json& j, const std::string& prefix, Metrics& out) {
+  if (j.is_object()) {
+    for (const auto& [key, value] : j.items()) {
+      flatten(value, prefix.empty() ? key : prefix + "." + key, out);
+    }
+  } else if (j.is_boolean()) {
+    out[prefix] = j.get<bool>() ? 1.0 : 0.0;
+  } else if (j.is_number()) {
+    out[prefix] = j.get<double>();
+  }
+  // arrays, strings and nulls are not metrics
+}
+
+}  // namespace
+
+Metrics run_metrics(const nlohmann::json& report, const nlohmann::json* run, bool timing) {
+  Metrics out;
+  if (report.is_object()) {
+    for (const auto& [key, value] : report.items()) {
+      if (key == "seed") continue;
+      flatten(value, key, out);
+    }
+  }
+  if (run && run->is_object()) {
+    for (const auto& [key, value] : run->items()) {
+      if (key == "seed" || key == "scene") continue;
+      if (!timing && (key == "wall_s" || ends_with(key, "_per_s"))) continue;
+      flatten(value, "run." + key, out);
+    }
+  }
+  return out;
+}
+
+unsigned batch_threads(std::size_t jobs, unsigned limit) {
+  unsigned n = std::max(1u, std::thread::hardware_concurrency());
+  if (limit > 0) n = std::min(n, limit);
+  n = static_cast<unsigned>(std::min<std::size_t>(n, std::max<std::size_t>(jobs, 1)));
+  return std::max(1u, n);
+}
+
+std::vector<BatchOutcome> run_batch(const std::vector<BatchJob>& jobs, unsigned threads, bool quiet) {
+  std::vector<BatchOutcome> outcomes(jobs.size());
+  std::size_t groups = 0;
+  for (const auto& job : jobs) groups = std::max(groups, job.group + 1);
+  std::vector<std::atomic<bool>> skipped(groups);
+  for (auto& s : skipped) s = false;
+  std::vector<std::string> skip_message(groups);
+  std::atomic<std::size_t> next{0};
+  std::size_t finished = 0;
+  std::mutex mutex;  // guards skip_message, finished, error and stderr
+  std::exception_ptr error;
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const int omp_threads = static_cast<int>(std::max(1u, cores / std::max(1u, threads)));
+
+  const auto worker = [&] {
+    // Each std::thread has its own OpenMP ICVs: shrink this thread's teams so that the
+    // workers together use the cores once.
+    if (threads > 1) omp_set_num_threads(omp_threads);
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= jobs.size()) return;
+      const BatchJob& job = jobs[i];
+      BatchOutcome& out = outcomes[i];
+      if (skipped[job.group]) {
+        std::lock_guard lock(mutex);
+        out.status = BatchOutcome::Status::Skipped;
+        out.message = skip_message[job.group];
+        continue;
+      }
+      try {
+        SilentProgress progress;
+        const RunOutcome r = run_and_analyze(*job.scene, job.method, job.seed, progress, job.dir);
+        out.metrics = run_metrics(r.report, &r.run);
+        out.wall_s = r.result.info.wall_s;
+        out.status = BatchOutcome::Status::Done;
+      } catch (const InputError& e) {
+        out.status = BatchOutcome::Status::Skipped;
+        out.message = e.what();
+        std::lock_guard lock(mutex);
+        if (!skipped[job.group].exchange(true)) {
+          skip_message[job.group] = e.what();
+          if (!quiet) {
+            std::cerr << "skipping " << method_name(job.method) << ": " << e.what() << "\n";
+          }
+        }
+        continue;
+      } catch (const RunError& e) {
+        out.status = BatchOutcome::Status::Failed;
+        out.message = e.what();
+      } catch (...) {
+        // Anything else is a bug or out of memory: stop taking jobs and rethrow it on the
+        // calling thread, where main reports it.
+        std::lock_guard lock(mutex);
+        if (!error) error = std::current_exception();
+        next = jobs.size();
+        return;
+      }
+      std::lock_guard lock(mutex);
+      ++finished;
+      if (!quiet) {
+        if (out.status == BatchOutcome::Status::Done) {
+          std::ostringstream line;
+          line << "[" << finished << "/" << jobs.size() << "] " << job.label << " (seed " << job.seed
+               << "): " << stats::format_short(out.wall_s) << " s";
+          if (const auto phi = out.metrics.find("packing_fraction.sensor"); phi != out.metrics.end()) {
+            line << ", sensor phi " << stats::format_short(phi->second);
+          }
+          std::cerr << line.str() << " -> " << job.dir.string() << "\n";
+        } else {
+          std::cerr << "[" << finished << "/" << jobs.size() << "] " << job.label << " (seed "
+                    << job.seed << ") failed: " << out.message << "\n";
+        }
+      }
+    }
+  };
+  if (threads <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
+  if (error) std::rethrow_exception(error);
+  // A group is skipped as a whole, also the runs that finished before its first skip, so
+  // that what is reported never depends on which thread got there first.
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    if (skipped[jobs[i].group]) {
+      outcomes[i] = BatchOutcome{};
+      outcomes[i].message = skip_message[jobs[i].group];
+    }
+  }
+  return outcomes;
+}
+
+nlohmann::json summary_json(const stats::Summary& s) {
+  if (s.n == 0) return nullptr;
+  return {{"n", s.n},        {"mean", s.mean}, {"sd", s.sd},   {"se", s.se},
+          {"ci95", {s.ci_low, s.ci_high}},     {"min", s.min}, {"max", s.max},
+          {"median", s.median}};
+}
+
+nlohmann::json p_json(double p) {
+  if (p < 0.0) return nullptr;
+  return p;
+}
+
+}  // namespace beadpack::app

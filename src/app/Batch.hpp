@@ -1,0 +1,69 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+//
+// What compare, sweep and regress share: reports as flat metric tables, a bounded pool of
+// runs over std::thread, and statistics as JSON.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "packers/Packer.hpp"
+#include "stats/Summary.hpp"
+
+namespace beadpack::app {
+
+/// Metric name → value of one run.
+using Metrics = std::map<std::string, double>;
+
+/// The metrics of one run: every numeric leaf of report.json under its dotted path
+/// ("packing_fraction.sensor", "coordination.L-L.mean"), booleans as 0/1 ("network.L-L.spans"),
+/// and, when `run` is given, those of run.json under "run." ("run.wall_s", "run.steps").
+/// Arrays (profiles, histograms), strings and nulls are not metrics; neither are the seed
+/// and the resolved scene. With `timing` false the machine-dependent figures (wall_s and
+/// every "*_per_s" rate) are left out too, as regress wants.
+Metrics run_metrics(const nlohmann::json& report, const nlohmann::json* run, bool timing = true);
+
+/// One run of a batch.
+struct BatchJob {
+  const Scene* scene = nullptr;
+  Method method = Method::Dem;
+  std::uint64_t seed = 1;
+  std::filesystem::path dir;  ///< run folder (packing.csv, run.json, report.json)
+  std::size_t group = 0;      ///< jobs of one group are skipped together (one method)
+  std::string label;          ///< names the run in progress lines ("dem seed-2")
+};
+
+/// What became of one job.
+struct BatchOutcome {
+  enum class Status { Done, Skipped, Failed };
+  Status status = Status::Skipped;
+  std::string message;  ///< why it was skipped (InputError) or failed (RunError)
+  Metrics metrics;
+  double wall_s = 0.0;  ///< the method's own wall time (run.json wall_s)
+};
+
+/// Worker threads for `jobs` runs: min(hardware_concurrency, jobs, `limit` when > 0), >= 1.
+unsigned batch_threads(std::size_t jobs, unsigned limit);
+
+/// Runs every job on `threads` threads (each its own run_and_analyze into job.dir). Jobs are
+/// taken in order; results are stored by job index, and every run is a pure function of
+/// (scene, method, seed), so the outcomes do not depend on the thread count. An InputError
+/// (e.g. "dem ... not built yet", or a scene a method cannot run) marks the job's whole
+/// group as skipped: its later jobs are not started. A RunError fails that job only. With
+/// several threads each run's OpenMP team is shrunk so that the machine is not
+/// oversubscribed. Unless `quiet`, one line per finished run goes to stderr.
+std::vector<BatchOutcome> run_batch(const std::vector<BatchJob>& jobs, unsigned threads, bool quiet);
+
+/// A summary as JSON: n, mean, sd, se, ci95 [low, high], min, max, median (null when n = 0).
+nlohmann::json summary_json(const stats::Summary& s);
+
+/// A p-value as JSON: null when undefined (< 0).
+nlohmann::json p_json(double p);
+
+}  // namespace beadpack::app

@@ -1,0 +1,236 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+#include "scene/SweepFile.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "core/Errors.hpp"
+
+namespace beadpack {
+
+namespace {
+
+std::string line_of(const toml::node& node) {
+  const auto& src = node.source();
+  return src.begin ? " (line " + std::to_string(src.begin.line) + ")" : std::string();
+}
+
+std::string format_double(double v) {
+  // Shortest round-trip text; TOML needs a '.' or an exponent to read it back as a float.
+  char buffer[64];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+  std::string s(buffer, r.ptr);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // "inf"/"nan" contain 'n'
+  return s;
+}
+
+std::string quote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// A TOML value as inline TOML text, the form `--set key=value` reads back.
+std::string to_toml(const toml::node& node, const std::string& where) {
+  if (const auto* v = node.as_integer()) return std::to_string(v->get());
+  if (const auto* v = node.as_floating_point()) return format_double(v->get());
+  if (const auto* v = node.as_boolean()) return v->get() ? "true" : "false";
+  if (const auto* v = node.as_string()) return quote(v->get());
+  if (const auto* a = node.as_array()) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      out += (i ? ", " : "") + to_toml(*a->get(i), where);
+    }
+    return out + "]";
+  }
+  if (const auto* t = node.as_table()) {
+    std::string out = "{ ";
+    bool first = true;
+    for (const auto& [k, v] : *t) {
+      out += (first ? "" : ", ") + std::string(k.str()) + " = " + to_toml(v, where);
+      first = false;
+    }
+    return out + (first ? "}" : " }");
+  }
+  throw InputError(where + ": a value must be a number, string, boolean, array or inline "
+                           "table (dates are not scene values)");
+}
+
+// The sweep.csv cells of one value of `key`.
+std::vector<SweepCell> cells_of(const std::string& key, const toml::node& node,
+                                const std::string& where) {
+  if (const auto* t = node.as_table()) {
+    std::vector<SweepCell> cells;
+    for (const auto& [k, v] : *t) {
+      auto sub = cells_of(key + "." + std::string(k.str()), v, where);
+      cells.insert(cells.end(), sub.begin(), sub.end());
+    }
+    return cells;
+  }
+  if (const auto* s = node.as_string()) return {{key, s->get()}};
+  if (const auto* b = node.as_boolean()) return {{key, b->get() ? "1" : "0"}};
+  return {{key, to_toml(node, where)}};
+}
+
+std::vector<std::string> string_list(const toml::table& root, const std::string& key,
+                                     const std::string& origin, bool required) {
+  const toml::node* node = root.get(key);
+  if (!node) {
+    if (required) throw InputError(origin + ": missing key '" + key + "' (a list of strings)");
+    return {};
+  }
+  const auto* array = node->as_array();
+  if (!array) throw InputError(origin + line_of(*node) + ": '" + key + "' must be a list of strings");
+  std::vector<std::string> out;
+  for (const auto& element : *array) {
+    const auto* s = element.as_string();
+    if (!s) throw InputError(origin + line_of(element) + ": '" + key + "' must hold strings only");
+    out.push_back(s->get());
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<SweepPoint> Sweep::points() const {
+  std::size_t total = 1;
+  for (const auto& p : parameters) total *= p.values.size();
+  std::vector<SweepPoint> out;
+  out.reserve(total);
+  std::vector<std::size_t> digit(parameters.size(), 0);
+  for (std::size_t index = 0; index < total; ++index) {
+    // Mixed-radix digits of `index`, the first parameter most significant (varies slowest).
+    std::size_t rest = index;
+    for (std::size_t k = parameters.size(); k-- > 0;) {
+      digit[k] = rest % parameters[k].values.size();
+      rest /= parameters[k].values.size();
+    }
+    SweepPoint point;
+    point.index = index;
+    point.overrides = set;
+    for (std::size_t k = 0; k < parameters.size(); ++k) {
+      const SweepValue& v = parameters[k].values[digit[k]];
+      point.overrides.push_back(parameters[k].key + "=" + v.toml);
+      point.cells.insert(point.cells.end(), v.cells.begin(), v.cells.end());
+    }
+    out.push_back(std::move(point));
+  }
+  return out;
+}
+
+Sweep parse_sweep(std::string_view text, const std::string& origin,
+                  const std::filesystem::path& base_dir) {
+  toml::table root;
+  try {
+    root = toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    throw InputError(origin + " (line " + std::to_string(e.source().begin.line) + "): " +
+                     std::string(e.description()));
+  }
+  static const std::set<std::string> known{"name", "scene", "methods", "seeds", "seed",
+                                           "set", "metrics", "parameter"};
+  for (const auto& [k, v] : root) {
+    if (!known.contains(std::string(k.str()))) {
+      throw InputError(origin + line_of(v) + ": unknown key '" + std::string(k.str()) +
+                       "'; allowed are name, scene, methods, seeds, seed, set, metrics, "
+                       "[[parameter]]");
+    }
+  }
+  Sweep sweep;
+  sweep.name = std::filesystem::path(origin).stem().string();
+  if (const toml::node* n = root.get("name")) {
+    const auto* s = n->as_string();
+    if (!s || s->get().empty()) throw InputError(origin + line_of(*n) + ": 'name' must be a non-empty string");
+    sweep.name = s->get();
+  }
+  const toml::node* scene = root.get("scene");
+  if (!scene) throw InputError(origin + ": missing key 'scene' (the base scene file)");
+  if (!scene->as_string() || scene->as_string()->get().empty()) {
+    throw InputError(origin + line_of(*scene) + ": 'scene' must be a file name");
+  }
+  const std::filesystem::path scene_path(scene->as_string()->get());
+  sweep.scene = scene_path.is_absolute() ? scene_path : base_dir / scene_path;
+
+  sweep.methods = string_list(root, "methods", origin, true);
+  if (sweep.methods.empty()) throw InputError(origin + ": 'methods' must name at least one method");
+  sweep.set = string_list(root, "set", origin, false);
+  for (const auto& s : sweep.set) {
+    if (s.find('=') == std::string::npos) {
+      throw InputError(origin + ": 'set' entry '" + s + "' is not of the form section.key=value");
+    }
+  }
+  sweep.metrics = string_list(root, "metrics", origin, false);
+
+  const auto integer = [&](const char* key, std::int64_t fallback, std::int64_t lo,
+                           std::int64_t hi) -> std::int64_t {
+    const toml::node* n = root.get(key);
+    if (!n) return fallback;
+    const auto* i = n->as_integer();
+    if (!i || i->get() < lo || i->get() > hi) {
+      throw InputError(origin + line_of(*n) + ": '" + key + "' must be an integer in [" +
+                       std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    }
+    return i->get();
+  };
+  const toml::node* seeds = root.get("seeds");
+  if (!seeds) throw InputError(origin + ": missing key 'seeds' (runs per point and method, >= 1)");
+  sweep.seeds = static_cast<std::size_t>(integer("seeds", 1, 1, 10000));
+  sweep.seed = static_cast<std::uint64_t>(integer("seed", 1, 0, INT64_MAX));
+
+  if (const toml::node* params = root.get("parameter")) {
+    const auto* array = params->as_array();
+    if (!array || !array->is_array_of_tables()) {
+      throw InputError(origin + line_of(*params) + ": 'parameter' must be [[parameter]] tables");
+    }
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      const toml::table& t = *array->get(i)->as_table();
+      const std::string where = origin + line_of(t) + ": parameter[" + std::to_string(i) + "]";
+      for (const auto& [k, v] : t) {
+        if (k.str() != "key" && k.str() != "values") {
+          throw InputError(where + ": unknown key '" + std::string(k.str()) + "'; allowed are key, values");
+        }
+      }
+      const toml::node* key = t.get("key");
+      if (!key || !key->as_string() || key->as_string()->get().empty() ||
+          key->as_string()->get().find('=') != std::string::npos) {
+        throw InputError(where + ": 'key' must be a scene key such as \"composition.count\"");
+      }
+      SweepParameter p;
+      p.key = key->as_string()->get();
+      if (!seen.insert(p.key).second) throw InputError(where + ": key '" + p.key + "' is varied twice");
+      const toml::node* values = t.get("values");
+      if (!values || !values->as_array() || values->as_array()->empty()) {
+        throw InputError(where + " (" + p.key + "): 'values' must be a non-empty list");
+      }
+      for (const auto& v : *values->as_array()) {
+        const std::string vwhere = where + " (" + p.key + ")" + line_of(v);
+        p.values.push_back({to_toml(v, vwhere), cells_of(p.key, v, vwhere)});
+      }
+      sweep.parameters.push_back(std::move(p));
+    }
+  }
+  std::size_t total = 1;
+  for (const auto& p : sweep.parameters) {
+    total *= p.values.size();
+    if (total > 100000) throw InputError(origin + ": the grid has more than 100000 points");
+  }
+  return sweep;
+}
+
+Sweep load_sweep(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": cannot read the sweep file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parse_sweep(buffer.str(), path.string(), path.parent_path());
+}
+
+}  // namespace beadpack

@@ -1,0 +1,99 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+#include <catch2/catch.hpp>
+#include <string>
+
+#include "core/Errors.hpp"
+#include "scene/SweepFile.hpp"
+
+using namespace beadpack;
+
+TEST_CASE("sweep file: the grid is the product of the parameters, first varying slowest",
+          "[stats][sweep]") {
+  const Sweep s = parse_sweep(R"(
+name = "grid"
+scene = "base.toml"
+methods = ["deposition", "ls"]
+seeds = 2
+seed = 7
+set = ["composition.count=300"]
+metrics = ["network.L-L.spans"]
+
+[[parameter]]
+key = "composition.volume_fractions"
+values = [{ L = 0.9, S = 0.1 }, { L = 0.7, S = 0.3 }]
+
+[[parameter]]
+key = "material.friction"
+values = [0.1, 0.5, 1]
+)",
+                              "grid.toml", "/some/dir");
+  CHECK(s.name == "grid");
+  CHECK(s.scene == std::filesystem::path("/some/dir/base.toml"));
+  CHECK(s.methods == std::vector<std::string>{"deposition", "ls"});
+  CHECK(s.seeds == 2);
+  CHECK(s.seed == 7);
+  const auto points = s.points();
+  REQUIRE(points.size() == 6);
+  CHECK(points[0].overrides == std::vector<std::string>{"composition.count=300",
+                                                        "composition.volume_fractions={ L = 0.9, S = 0.1 }",
+                                                        "material.friction=0.1"});
+  CHECK(points[1].overrides.back() == "material.friction=0.5");
+  CHECK(points[2].overrides.back() == "material.friction=1");  // integers stay integers
+  CHECK(points[3].overrides[1] == "composition.volume_fractions={ L = 0.7, S = 0.3 }");
+  CHECK(points[5].index == 5);
+  // CSV cells: one per table entry, named key.entry.
+  REQUIRE(points[4].cells.size() == 3);
+  CHECK(points[4].cells[0] == SweepCell{"composition.volume_fractions.L", "0.7"});
+  CHECK(points[4].cells[1] == SweepCell{"composition.volume_fractions.S", "0.3"});
+  CHECK(points[4].cells[2] == SweepCell{"material.friction", "0.5"});
+}
+
+TEST_CASE("sweep file: no parameter is one point; strings and booleans round-trip", "[stats][sweep]") {
+  const Sweep one = parse_sweep("scene = \"/abs/s.toml\"\nmethods = [\"dem\"]\nseeds = 1\n", "one.toml", "x");
+  CHECK(one.name == "one");
+  CHECK(one.scene == std::filesystem::path("/abs/s.toml"));
+  REQUIRE(one.points().size() == 1);
+  CHECK(one.points()[0].overrides.empty());
+  const Sweep words = parse_sweep(R"(scene = "s.toml"
+methods = ["ls"]
+seeds = 1
+[[parameter]]
+key = "ls.boundary"
+values = ["periodic", "container"]
+[[parameter]]
+key = "dem.allow_unstable"
+values = [true]
+)",
+                                  "w.toml", ".");
+  CHECK(words.points()[0].overrides[0] == "ls.boundary=\"periodic\"");
+  CHECK(words.points()[0].overrides[1] == "dem.allow_unstable=true");
+  CHECK(words.points()[0].cells[0].second == "periodic");
+  CHECK(words.points()[0].cells[1].second == "1");
+}
+
+TEST_CASE("sweep file: mistakes name the key", "[stats][sweep]") {
+  const auto fails_with = [](const std::string& text, const std::string& needle) {
+    try {
+      parse_sweep(text, "bad.toml", ".");
+    } catch (const InputError& e) {
+      INFO(e.what());
+      CHECK(std::string(e.what()).find(needle) != std::string::npos);
+      return;
+    }
+    FAIL("no InputError for: " << text);
+  };
+  fails_with("methods = [\"dem\"]\nseeds = 1\n", "'scene'");
+  fails_with("scene = \"s\"\nseeds = 1\n", "'methods'");
+  fails_with("scene = \"s\"\nmethods = [\"dem\"]\n", "'seeds'");
+  fails_with("scene = \"s\"\nmethods = [\"dem\"]\nseeds = 0\n", "'seeds' must be an integer in [1,");
+  fails_with("scene = \"s\"\nmethods = [\"dem\"]\nseeds = 1\nsteps = 3\n", "unknown key 'steps'");
+  fails_with("scene = \"s\"\nmethods = [\"dem\"]\nseeds = 1\n[[parameter]]\nkey = \"a.b\"\nvalues = []\n",
+             "'values' must be a non-empty list");
+  fails_with("scene = \"s\"\nmethods = [\"dem\"]\nseeds = 1\n[[parameter]]\nvalues = [1]\n", "'key'");
+  fails_with("scene = \"s\"\nmethods = [\"dem\"]\nseeds = 1\n[[parameter]]\nkey = \"a.b\"\nvalues = [1]\n"
+             "[[parameter]]\nkey = \"a.b\"\nvalues = [2]\n",
+             "varied twice");
+  fails_with("scene = \"s\"\nmethods = [\"dem\"\n", "bad.toml (line");
+  CHECK_THROWS_AS(load_sweep("/nonexistent/sweep.toml"), InputError);
+}
