@@ -14,7 +14,10 @@
 // speed); the functions only need consistent ones. The hot ones are inline: the ls event
 // loop calls them tens of times per collision.
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <algorithm>
 #include <limits>
 
 #include "core/Vec3.hpp"
@@ -24,6 +27,13 @@ namespace beadpack {
 /// The time returned when no contact lies ahead.
 inline constexpr double no_collision = std::numeric_limits<double>::infinity();
 
+/// `condition ? yes : no` by bit masks, so the compiler cannot turn it into a branch.
+inline double select_value(bool condition, double yes, double no) {
+  const std::uint64_t mask = std::uint64_t{0} - static_cast<std::uint64_t>(condition);
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(yes) & mask) |
+                               (std::bit_cast<std::uint64_t>(no) & ~mask));
+}
+
 /// Time until two spheres touch: `r` is centre j minus centre i, `v` velocity j minus i,
 /// `sigma0` the contact distance now (sum of the radii), `g` its growth rate dσ/dt (≥ 0).
 /// Solves |r + v t| = sigma0 + g t for the first t ≥ 0; `no_collision` when they never touch.
@@ -31,23 +41,25 @@ inline constexpr double no_collision = std::numeric_limits<double>::infinity();
 /// caller pushes them apart at once; overlapping but opening: the time they close again, or 0
 /// when they would never clear (the caller's collision rule then opens them faster).
 inline double pair_collision_time(const Vec3& r, const Vec3& v, double sigma0, double g) {
-  const double b = r.dot(v) - sigma0 * g;  // half the rate of change of |r|² − σ² at t = 0
-  if (b < 0.0) {
-    const double c = r.squaredNorm() - sigma0 * sigma0;
-    if (c <= 0.0) return 0.0;
-    const double a = v.squaredNorm() - g * g;
-    const double d = b * b - a * c;
-    if (d < 0.0) return no_collision;  // only possible for a > 0: a miss
-    return c / (-b + std::sqrt(d));    // the smaller root, −b > 0: no cancellation
-  }
-  // Receding in the frame of the surfaces: only a growth faster than the relative speed
-  // (a < 0) brings them back together, at the larger root.
+  // f(t) = a t² + 2 b t + c with b half the rate of change of |r|² − σ² at t = 0. The roots
+  // in the stable form: q = −(b + sign(b)·√(b² − ac)), t = c/q (the smaller root when b < 0)
+  // or q/a (the larger when b ≥ 0). Written as selects rather than branches: the sign of b is
+  // a coin toss in a dense fluid, and a mispredicted branch costs more than the arithmetic.
+  const double b = r.dot(v) - sigma0 * g;
   const double a = v.squaredNorm() - g * g;
-  if (a >= 0.0) return no_collision;
   const double c = r.squaredNorm() - sigma0 * sigma0;
-  const double d = b * b - a * c;
-  if (d < 0.0) return 0.0;  // c < 0 here: overlapping and never clearing
-  return (b + std::sqrt(d)) / (-a);
+  const double disc = b * b - a * c;
+  const double root = std::sqrt(std::max(disc, 0.0));
+  const bool closing = b < 0.0;
+  const double q = select_value(closing, root - b, -(b + root));
+  const double t = select_value(closing, c, q) / select_value(closing, q, a);
+  // Closing: a contact unless a miss (disc < 0) of spheres apart (c > 0); overlapping
+  // (c ≤ 0) gives t ≤ 0, clamped to 0: collide now. Receding in the frame of the surfaces:
+  // only a growth faster than the relative speed (a < 0) brings them back, and when they
+  // overlap and would never clear (disc < 0), at once.
+  const bool hit = closing ? (disc >= 0.0) | (c <= 0.0) : (a < 0.0);
+  const double when = select_value(!closing & (disc < 0.0), 0.0, std::max(t, 0.0));
+  return select_value(hit, when, no_collision);
 }
 
 /// Time until a growing sphere inside a fixed sphere reaches it; with `d` and `v` in a plane

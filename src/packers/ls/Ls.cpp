@@ -1,14 +1,405 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
+//
+// The ls packer: Lubachevsky–Stillinger compression of the scene's beads (Lubachevsky &
+// Stillinger 1990, J. Stat. Phys. 60:561, doi:10.1007/BF01025983; Donev, Torquato &
+// Stillinger 2005, J. Comput. Phys. 202:737 and 765; Skoge, Donev, Stillinger & Torquato
+// 2006, Phys. Rev. E 74:041127, doi:10.1103/PhysRevE.74.041127).
+//
+// Growth rate. Diameters are d_i(t) = d̂_i·s(t) with d̂_i the drawn (nominal) diameters; the
+// internal length unit is their mean d̄ and s grows linearly, ds/dt = γ = ls.growth_rate,
+// time measured in d̄·√(m/kT) with kT = 1 and every bead of mass m = 1. So γ is the growth of
+// a mean diameter per unit time in units where the thermal speed per component is 1 — the
+// "expansion rate" of Skoge et al. (there dD/dt for D ≈ 1).
+//
+// Boundaries. `periodic`: a cubic periodic box whose side gives ls.initial_fraction at the
+// nominal sizes (s = 1 at the start); the beads end larger than nominal (final_mean_diameter
+// says by how much). `container`: the scene's vessel — its cylinder diameter (or box
+// footprint) and a lid at the height where the nominal beads would fill it at
+// jam_fraction_guess, so the beads jam close to their nominal size; the start has
+// s = (initial_fraction / jam_fraction_guess)^(1/3).
+//
+// Start: random sequential placement at ls.initial_fraction (largest beads first) with
+// Maxwell velocities at kT = 1, or a given packing (`--from`) whose radii are scaled down
+// until nothing overlaps.
 #include "packers/ls/Ls.hpp"
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+
 #include "core/Errors.hpp"
+#include "core/Invariants.hpp"
+#include "core/Rng.hpp"
+#include "neighbors/CellGrid.hpp"
+#include "neighbors/NeighborList.hpp"
+#include "packers/ls/LsEngine.hpp"
+#include "scene/Population.hpp"
 
 namespace beadpack {
 
-// Placeholder until the ls packer lands (its issue): the command line reports it as not built.
-RunResult run_ls(const Scene&, std::uint64_t, Progress&, const Packing*) {
-  throw InputError("method 'ls' is not built yet in this version of beadpack");
+namespace {
+
+/// Packing fraction at which a vessel's beads are expected to jam (LS in a vessel of 10–20
+/// bead diameters: ≈ 0.64 in the bulk less the wall layer). Only sets the lid height.
+constexpr double jam_fraction_guess = 0.62;
+/// Placement attempts per bead before the random start gives up.
+constexpr int max_placement_attempts = 200000;
+/// A started packing's radii are scaled to this fraction of the largest overlap-free scale.
+constexpr double start_clearance = 0.999;
+
+void check_settings(const LsSettings& ls) {
+  if (!(ls.growth_rate > 0.0) || !std::isfinite(ls.growth_rate)) {
+    throw InputError("ls.growth_rate = " + format_value(ls.growth_rate) + ": must be a finite number > 0");
+  }
+  if (!(ls.max_pressure > 1.0)) {
+    throw InputError("ls.max_pressure = " + format_value(ls.max_pressure) + ": must be > 1 (reduced pressure of an ideal gas)");
+  }
+  if (!(ls.max_collision_rate > 0.0)) {
+    throw InputError("ls.max_collision_rate = " + format_value(ls.max_collision_rate) + ": must be > 0");
+  }
+  if (!(ls.initial_fraction > 0.0 && ls.initial_fraction <= 0.45)) {
+    throw InputError("ls.initial_fraction = " + format_value(ls.initial_fraction) +
+                     ": must be in (0, 0.45] (a random start cannot be denser)");
+  }
+}
+
+struct Setup {
+  LsState state;
+  double unit = 1.0;                    // d̄, m
+  std::vector<std::uint16_t> species;
+  std::vector<std::int64_t> ids;        // empty: 1..N
+  Container container;                  // the output container, before its height is known
+  bool periodic_box = false;
+};
+
+/// Random sequential placement of spheres of radii `r` (internal units) in `bounds`,
+/// largest first. Stream Positions.
+std::vector<Vec3> place_at_random(const LsBounds& bounds, const std::vector<double>& r, std::uint64_t seed,
+                                  double initial_fraction) {
+  const std::size_t n = r.size();
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return r[a] > r[b]; });
+  const auto [lo, hi] = std::minmax_element(r.begin(), r.end());
+  Domain domain;
+  domain.lower = bounds.lower;
+  domain.upper = bounds.upper;
+  domain.periodic = bounds.periodic;
+  if (bounds.cylinder) domain.periodic[0] = domain.periodic[1] = false;
+  CellGrid grid(domain, *lo, *hi, 0.0);
+  Rng rng = Rng::stream(seed, Stream::Positions);
+  std::vector<Vec3> x(n, Vec3::Zero());
+  for (std::size_t k : order) {
+    const double rk = r[k];
+    bool placed = false;
+    for (int attempt = 0; attempt < max_placement_attempts && !placed; ++attempt) {
+      Vec3 c;
+      for (int a = 0; a < 3; ++a) {
+        const auto ua = static_cast<std::size_t>(a);
+        const bool free_axis = domain.periodic[ua];
+        const double from = bounds.lower[a] + (free_axis ? 0.0 : rk);
+        const double to = bounds.upper[a] - (free_axis ? 0.0 : rk);
+        c[a] = rng.uniform(from, to);
+      }
+      if (bounds.cylinder && std::hypot(c.x(), c.y()) > bounds.cylinder_radius - rk) continue;
+      bool clear = true;
+      grid.for_each_candidate(c, rk, 0.0, [&](std::uint32_t j) {
+        if (!clear) return;
+        const double reach = rk + r[j];
+        if (domain.minimum_image(x[j] - c).squaredNorm() < reach * reach) clear = false;
+      });
+      if (!clear) continue;
+      x[k] = c;
+      grid.insert(static_cast<std::uint32_t>(k), c, rk);
+      placed = true;
+    }
+    if (!placed) {
+      throw InputError("ls.initial_fraction = " + format_value(initial_fraction) +
+                       ": no room found for a bead after " + std::to_string(max_placement_attempts) +
+                       " random attempts; lower it");
+    }
+  }
+  return x;
+}
+
+Setup setup_from_scene(const Scene& scene, std::uint64_t seed) {
+  const LsSettings& ls = scene.ls;
+  const Population pop = draw_population(scene, seed, planned_count(scene));
+  const std::size_t n = pop.size();
+  Setup setup;
+  setup.species = pop.species;
+  setup.unit = std::accumulate(pop.diameter.begin(), pop.diameter.end(), 0.0) / static_cast<double>(n);
+  std::vector<double> a(n);
+  double solid = 0.0;  // nominal solid volume, d̄³
+  for (std::size_t i = 0; i < n; ++i) {
+    a[i] = pop.diameter[i] / setup.unit;
+    solid += std::numbers::pi / 6.0 * a[i] * a[i] * a[i];
+  }
+  LsBounds& bounds = setup.state.bounds;
+  double s0 = 1.0;
+  if (ls.boundary == LsSettings::Boundary::Periodic) {
+    const double side = std::cbrt(solid / ls.initial_fraction);
+    bounds.lower = Vec3::Zero();
+    bounds.upper = Vec3::Constant(side);
+    bounds.periodic = {true, true, true};
+    setup.periodic_box = true;
+    setup.container = Container::box(Vec3::Constant(side * setup.unit), {true, true, true});
+  } else {
+    const Container& c = scene.container;
+    double footprint = 0.0;
+    if (c.is_cylinder()) {
+      bounds.cylinder = true;
+      bounds.cylinder_radius = c.radius() / setup.unit;
+      bounds.periodic = {false, false, false};
+      bounds.lower = Vec3(-bounds.cylinder_radius, -bounds.cylinder_radius, 0.0);
+      bounds.upper = Vec3(bounds.cylinder_radius, bounds.cylinder_radius, 0.0);
+      footprint = std::numbers::pi * bounds.cylinder_radius * bounds.cylinder_radius;
+    } else {
+      bounds.periodic = c.periodic;
+      bounds.lower = Vec3::Zero();
+      bounds.upper = Vec3(c.size.x() / setup.unit, c.size.y() / setup.unit, 0.0);
+      footprint = bounds.upper.x() * bounds.upper.y();
+    }
+    const double height = solid / (jam_fraction_guess * footprint);
+    bounds.upper.z() = height;
+    s0 = std::cbrt(ls.initial_fraction / jam_fraction_guess);
+    setup.container = c;
+    const double amax = *std::max_element(a.begin(), a.end());
+    const double lateral = c.is_cylinder() ? 2.0 * bounds.cylinder_radius
+                                           : std::min(bounds.upper.x(), bounds.upper.y());
+    if (lateral < 2.0 * amax || height < 2.0 * amax) {
+      throw InputError("ls.boundary = container: the vessel (" + format_value(lateral * setup.unit) +
+                       " m wide, lid at " + format_value(height * setup.unit) +
+                       " m for this count) is narrower than two of the largest beads");
+    }
+  }
+  std::vector<double> r(n);
+  for (std::size_t i = 0; i < n; ++i) r[i] = 0.5 * a[i] * s0;
+  const std::vector<Vec3> x = place_at_random(bounds, r, seed, ls.initial_fraction);
+  setup.state.particles.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    setup.state.particles[i].x = x[i];
+    setup.state.particles[i].a = a[i];
+  }
+  setup.state.scale = s0;
+  return setup;
+}
+
+Setup setup_from_packing(const Scene& scene, const Packing& start) {
+  const std::size_t n = start.size();
+  if (n == 0) throw InputError("--from: the start packing has no spheres");
+  check_packing(start, "--from packing");
+  Setup setup;
+  setup.species = start.species;
+  setup.ids = start.id;
+  double sum = 0.0;
+  for (double r : start.r) sum += 2.0 * r;
+  setup.unit = sum / static_cast<double>(n);
+  const Container& c = start.container;
+  LsBounds& bounds = setup.state.bounds;
+  const bool fully_periodic = !c.is_cylinder() && c.periodic[0] && c.periodic[1] && c.periodic[2];
+  if (scene.ls.boundary == LsSettings::Boundary::Periodic && !fully_periodic) {
+    throw InputError("ls.boundary = periodic: the start packing's container is not a box periodic on all axes; use ls.boundary = container");
+  }
+  double top = 0.0;
+  for (std::size_t i = 0; i < n; ++i) top = std::max(top, start.x[i].z() + start.r[i]);
+  if (c.is_cylinder()) {
+    bounds.cylinder = true;
+    bounds.cylinder_radius = c.radius() / setup.unit;
+    bounds.periodic = {false, false, false};
+    bounds.lower = Vec3(-bounds.cylinder_radius, -bounds.cylinder_radius, 0.0);
+    bounds.upper = Vec3(bounds.cylinder_radius, bounds.cylinder_radius, top / setup.unit);
+  } else {
+    bounds.periodic = c.periodic;
+    bounds.lower = Vec3::Zero();
+    bounds.upper = c.size / setup.unit;
+    if (!c.periodic[2]) bounds.upper.z() = top / setup.unit;
+  }
+  setup.periodic_box = fully_periodic;
+  setup.container = c;
+  setup.state.particles.resize(n);
+  std::vector<Vec3> x(n);
+  std::vector<double> a(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = start.x[i] / setup.unit;
+    a[i] = 2.0 * start.r[i] / setup.unit;
+    setup.state.particles[i].x = x[i];
+    setup.state.particles[i].a = a[i];
+  }
+  // The largest s at which nothing overlaps: over touching pairs and walls.
+  Domain domain;
+  domain.lower = bounds.lower;
+  domain.upper = bounds.upper;
+  domain.periodic = bounds.periodic;
+  std::vector<double> radius(n);
+  for (std::size_t i = 0; i < n; ++i) radius[i] = 0.5 * a[i];
+  const NeighborList list = build_neighbor_list(domain, x, radius, 0.0, NeighborList::Kind::Half);
+  double s_free = 1.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t j : list.of(i)) {
+      const double dist = domain.minimum_image(x[j] - x[i]).norm();
+      s_free = std::min(s_free, dist / (0.5 * (a[i] + a[j])));
+    }
+    LsBounds& b = bounds;
+    auto wall = [&](double distance) { s_free = std::min(s_free, distance / (0.5 * a[i])); };
+    if (b.cylinder) wall(b.cylinder_radius - std::hypot(x[i].x(), x[i].y()));
+    for (int ax = 0; ax < 3; ++ax) {
+      const auto ua = static_cast<std::size_t>(ax);
+      if (b.periodic[ua] || (b.cylinder && ax < 2)) continue;
+      wall(x[i][ax] - b.lower[ax]);
+      wall(b.upper[ax] - x[i][ax]);
+    }
+  }
+  if (!(s_free > 1e-3)) {
+    throw InputError("--from packing: two spheres (or a sphere and a wall) nearly coincide; cannot scale the radii to clear them");
+  }
+  setup.state.scale = start_clearance * s_free;
+  return setup;
+}
+
+const char* stop_name(LsStop stop) {
+  switch (stop) {
+    case LsStop::Pressure:
+      return "pressure";
+    case LsStop::CollisionRate:
+      return "collision_rate";
+    case LsStop::Frozen:
+      return "frozen";
+    case LsStop::EventLimit:
+      return "event_limit";
+  }
+  return "?";
+}
+
+}  // namespace
+
+RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, const Packing* start) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  check_settings(scene.ls);
+  Setup setup = start ? setup_from_packing(scene, *start) : setup_from_scene(scene, seed);
+  LsState& state = setup.state;
+  const std::size_t n = state.particles.size();
+  if (setup.periodic_box) {
+    // Minimum images must be unique for every neighbourhood pair up to the densest packing.
+    const double amax = std::max_element(state.particles.begin(), state.particles.end(),
+                                         [](const auto& p, const auto& q) { return p.a < q.a; })->a;
+    double solid = 0.0;
+    for (const auto& p : state.particles) solid += std::numbers::pi / 6.0 * p.a * p.a * p.a;
+    const double s_max = std::cbrt(state.bounds.volume() / solid);  // φ = 1
+    const double reach = 4.0 * (1.0 + LsControl{}.neighbourhood_margin) * 0.5 * amax * s_max;
+    if (state.bounds.length().minCoeff() < reach) {
+      throw InputError("ls.boundary = periodic: " + std::to_string(n) +
+                       " beads make a box too small for the largest bead; raise composition.count");
+    }
+  }
+
+  // Maxwell velocities at kT = 1, zero total momentum in a fully periodic box.
+  state.rng = Rng::stream(seed, Stream::Velocities);
+  Vec3 mean = Vec3::Zero();
+  for (auto& p : state.particles) {
+    p.v = Vec3(state.rng.normal(), state.rng.normal(), state.rng.normal());
+    mean += p.v;
+  }
+  mean /= static_cast<double>(n);
+  if (!setup.periodic_box) mean.setZero();
+  double kinetic = 0.0;
+  for (auto& p : state.particles) {
+    p.v -= mean;
+    kinetic += 0.5 * p.v.squaredNorm();
+  }
+  state.kinetic_target = 1.5 * static_cast<double>(n);
+  const double lambda = std::sqrt(state.kinetic_target / kinetic);
+  for (auto& p : state.particles) p.v *= lambda;
+  state.growth_rate = scene.ls.growth_rate;
+
+  LsControl control;
+  control.max_pressure = scene.ls.max_pressure;
+  control.max_collision_rate = scene.ls.max_collision_rate;
+  LsEngine engine(std::move(state), control);
+
+  // Events in chunks; progress at most four times per wall second.
+  constexpr std::int64_t chunk = 1 << 16;
+  auto last_report = t0;
+  LsStop stop = LsStop::EventLimit;
+  while ((stop = engine.run(chunk)) == LsStop::EventLimit) {
+    const auto now = Clock::now();
+    if (now - last_report > std::chrono::milliseconds(250)) {
+      last_report = now;
+      const double wall = std::chrono::duration<double>(now - t0).count();
+      ProgressState ps;
+      ps.phase = "compressing";
+      ps.done = static_cast<double>(engine.state().events);
+      ps.unit = "events";
+      ps.simulated_time = -1;
+      ps.rate = ps.done / std::max(wall, 1e-9);
+      ps.rate_unit = "events/s";
+      progress.update(ps);
+    }
+  }
+  progress.finish();
+
+  const LsState final_state = engine.snapshot();
+  const double s_final = final_state.scale_at(final_state.time);
+
+  RunResult result;
+  Packing& out = result.packing;
+  out.container = setup.container;
+  if (!setup.periodic_box) {
+    if (out.container.is_cylinder()) {
+      out.container.height = final_state.bounds.upper.z() * setup.unit;
+    } else if (!out.container.periodic[2]) {
+      out.container.size.z() = final_state.bounds.upper.z() * setup.unit;
+    }
+  }
+  out.species_names.reserve(scene.species.size());
+  for (const auto& sp : scene.species) out.species_names.push_back(sp.name);
+  if (start) out.species_names = start->species_names;
+  out.reserve(n);
+  const Vec3 lower = final_state.bounds.lower;
+  const Vec3 length = final_state.bounds.length();
+  double diameter_sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const LsParticle& p = final_state.particles[i];
+    Vec3 x = p.x;
+    for (int ax = 0; ax < 3; ++ax) {
+      const auto ua = static_cast<std::size_t>(ax);
+      if (!final_state.bounds.periodic[ua] || final_state.bounds.cylinder) continue;
+      x[ax] -= length[ax] * std::floor((x[ax] - lower[ax]) / length[ax]);
+    }
+    const double d = p.a * s_final * setup.unit;
+    diameter_sum += d;
+    out.add(x * setup.unit, 0.5 * d, setup.species[i]);
+    if (!setup.ids.empty()) out.id.back() = setup.ids[i];
+  }
+
+  RunInfo& info = result.info;
+  info.method = "ls";
+  info.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  info.packing_fraction = engine.packing_fraction();
+  info.max_overlap_rel = max_overlap_rel(out);
+  info.particles_lost = 0;
+  info.set("events", static_cast<std::int64_t>(final_state.events));
+  info.set("collisions", static_cast<std::int64_t>(final_state.collisions));
+  info.set("wall_collisions", static_cast<std::int64_t>(final_state.wall_collisions));
+  info.set("neighbourhood_renewals", static_cast<std::int64_t>(final_state.exits));
+  info.set("events_per_s", static_cast<double>(final_state.events) / std::max(info.wall_s, 1e-9));
+  info.set("collisions_per_s", static_cast<double>(final_state.collisions) / std::max(info.wall_s, 1e-9));
+  info.set("final_pressure", final_state.pressure);
+  info.set("final_collision_rate", final_state.collision_rate);
+  info.set("stopped_by", std::string(stop_name(stop)));
+  info.set("max_overlap_rel", info.max_overlap_rel);
+  info.set("max_collision_overlap_rel", std::max(final_state.max_overlap_rel, final_state.max_wall_overlap_rel));
+  info.set("final_mean_diameter", diameter_sum / static_cast<double>(n));
+  info.set("growth_rate", final_state.growth_rate);
+  info.set("simulated_time", final_state.elapsed + final_state.time);
+  info.set("rescales", static_cast<std::int64_t>(final_state.rescales));
+  info.set("stale_events", static_cast<std::int64_t>(final_state.stale));
+  info.set("mean_neighbours", engine.mean_neighbours());
+  return result;
 }
 
 }  // namespace beadpack

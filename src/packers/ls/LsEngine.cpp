@@ -1,0 +1,585 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+//
+// Lubachevsky–Stillinger event loop (papers in LsEngine.hpp).
+//
+// Collision rule. A pair touching at distance σ_ij = s·(a_i + a_j)/2 grows apart at
+// g_ij = γ·(a_i + a_j)/2. The collision is elastic in the frame of the growing surfaces: each
+// sphere's normal velocity is reflected and pushed outward by the pair's growth rate, so the
+// relative normal velocity goes from v_n (< g, closing) to 2g − v_n and the gap opens at
+// g − v_n > 0. The kicks are equal and opposite (equal masses): momentum is conserved; kinetic
+// energy grows, and is brought back to kT = 1 by rescaling all velocities whenever it has
+// grown by LsControl::rescale_tolerance. Walls reflect the same way with the sphere's own
+// growth rate.
+//
+// Round-off and stalls. Contact positions carry round-off of ~1e-16 of the box, so a pair
+// that grazes (opening speed → 0) could be left overlapping by a hair and never clear. The
+// opening speed therefore has a floor (LsControl::min_opening_speed), and a pair found
+// overlapping while already opening is opened at twice its speed, so repeated zero-time
+// collisions separate it geometrically fast. An overlap beyond LsControl::overlap_limit_rel
+// is never accepted: it is a RunError. Near jamming the collision rate per particle diverges
+// (gaps ~ 1/p); the loop measures it in every pressure window and stops when it exceeds
+// LsControl::max_collision_rate — also when simulated time stops advancing (rate = ∞) — so
+// it can never spin at a fixed time.
+#include "packers/ls/LsEngine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "core/Errors.hpp"
+#include "geometry/CollisionTime.hpp"
+#include "neighbors/NeighborList.hpp"
+
+namespace beadpack {
+
+namespace {
+constexpr std::int32_t no_partner = -1;
+constexpr std::int32_t exit_event = -2;
+constexpr std::int32_t first_wall = -3;  // wall w is first_wall − w
+constexpr std::uint32_t min_capacity = 16;
+}  // namespace
+
+double LsBounds::volume() const {
+  const Vec3 l = length();
+  if (cylinder) return std::numbers::pi * cylinder_radius * cylinder_radius * l.z();
+  return l.x() * l.y() * l.z();
+}
+
+LsEngine::LsEngine(LsState state, const LsControl& control) : m_s(std::move(state)), m_c(control) {
+  const std::size_t n = m_s.particles.size();
+  if (n >= static_cast<std::size_t>(INT32_MAX)) throw std::invalid_argument("LsEngine: too many spheres");
+  m_length = m_s.bounds.length();
+  m_inverse_length = m_length.cwiseInverse();
+  m_periodic = m_s.bounds.periodic;
+  if (m_s.bounds.cylinder) m_periodic[0] = m_periodic[1] = false;
+  m_all_periodic = m_periodic[0] && m_periodic[1] && m_periodic[2];
+
+  if (m_s.bounds.cylinder) {
+    m_walls.push_back({true, 0, m_s.bounds.cylinder_radius, 1.0});
+  }
+  for (int a = 0; a < 3; ++a) {
+    const auto ua = static_cast<std::size_t>(a);
+    if (m_periodic[ua] || (m_s.bounds.cylinder && a < 2)) continue;
+    m_walls.push_back({false, a, m_s.bounds.lower[a], -1.0});
+    m_walls.push_back({false, a, m_s.bounds.upper[a], 1.0});
+  }
+
+  if (m_s.neighbourhoods.size() != n) {
+    // A fresh start: every sphere at the present, its neighbourhood centred on it.
+    m_s.neighbourhoods.resize(n);
+    const double s_now = m_s.scale_at(m_s.time);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      advance(i);
+      LsParticle& p = m_s.particles[i];
+      const Vec3 shift = wrap_shift(p.x);
+      p.x += shift;
+      m_s.neighbourhoods[i] = {p.x, (1.0 + m_c.neighbourhood_margin) * 0.5 * p.a * s_now};
+    }
+  }
+  m_events.assign(n, {no_collision, no_partner, 0});
+  m_count.assign(n, 0);
+  m_mark.assign(n, 0);
+  m_queue = EventQueue(n);
+  m_window_target = std::max<std::int64_t>(1, std::llround(m_c.window_collisions * static_cast<double>(n)));
+  m_kinetic = kinetic_energy();
+  if (m_s.window_collisions == 0 && m_s.window_virial == 0.0) {
+    m_s.window_start = m_s.time;
+    m_s.window_kinetic = m_kinetic;
+  }
+  if (n == 0) return;
+  build_lists();
+  check_start();
+  rebuild_grid();
+  predict_all();
+}
+
+// Overlapping pairs overlap their neighbourhoods too, so the lists find every one.
+void LsEngine::check_start() const {
+  const double s_now = m_s.scale_at(m_s.time);
+  for (std::uint32_t i = 0; i < m_s.particles.size(); ++i) {
+    const LsParticle& p = m_s.particles[i];
+    const Vec3 xi = p.x + p.v * (m_s.time - p.t);
+    const Block& b = m_blocks[i];
+    for (std::uint32_t k = 0; k < b.count; ++k) {
+      const std::uint32_t j = m_pool[b.offset + k];
+      const LsParticle& q = m_s.particles[j];
+      Vec3 r = q.x + q.v * (m_s.time - q.t) - xi;
+      min_image(r);
+      const double overlap = (0.5 * (p.a + q.a) - r.norm() / s_now) / std::min(p.a, q.a);
+      if (overlap > m_c.overlap_limit_rel) {
+        throw RunError("ls: the start has spheres " + std::to_string(i) + " and " + std::to_string(j) +
+                       " overlapping by " + format_value(overlap) + " of the smaller diameter");
+      }
+    }
+    const double gap = [&] {
+      double g = 1e300;
+      const double ri = 0.5 * p.a * s_now;
+      for (const Wall& wall : m_walls) {
+        g = std::min(g, wall.cylinder ? wall.position - std::hypot(xi.x(), xi.y()) - ri
+                                      : wall.outward * (wall.position - xi[wall.axis]) - ri);
+      }
+      return g;
+    }();
+    if (-gap / (p.a * s_now) > m_c.overlap_limit_rel) {
+      throw RunError("ls: the start has sphere " + std::to_string(i) + " through a wall by " +
+                     format_value(-gap / (p.a * s_now)) + " of its diameter");
+    }
+  }
+}
+
+Vec3 LsEngine::wrap_shift(const Vec3& x) const {
+  Vec3 shift = Vec3::Zero();
+  for (int a = 0; a < 3; ++a) {
+    if (!m_periodic[static_cast<std::size_t>(a)]) continue;
+    shift[a] = -m_length[a] * std::floor((x[a] - m_s.bounds.lower[a]) / m_length[a]);
+  }
+  return shift;
+}
+
+void LsEngine::advance(std::uint32_t i) {
+  LsParticle& p = m_s.particles[i];
+  p.x += p.v * (m_s.time - p.t);
+  p.t = m_s.time;
+}
+
+// Neighbour lists ------------------------------------------------------------------------
+
+void LsEngine::build_lists() {
+  const std::size_t n = m_s.particles.size();
+  std::vector<Vec3> centre(n);
+  std::vector<double> radius(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    centre[i] = m_s.neighbourhoods[i].centre;
+    radius[i] = m_s.neighbourhoods[i].radius;
+  }
+  Domain domain;
+  domain.lower = m_s.bounds.lower;
+  domain.upper = m_s.bounds.upper;
+  domain.periodic = m_periodic;
+  // Neighbourhoods overlap when |c_i − c_j| < R_i + R_j: the builder's criterion with skin 0.
+  const NeighborList list = build_neighbor_list(domain, centre, radius, 0.0, NeighborList::Kind::Full);
+  m_blocks.resize(n);
+  m_pool.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto row = list.of(i);
+    const auto count = static_cast<std::uint32_t>(row.size());
+    const std::uint32_t capacity = std::max(min_capacity, 2 * count);
+    m_blocks[i] = {static_cast<std::uint32_t>(m_pool.size()), count, capacity};
+    m_pool.insert(m_pool.end(), row.begin(), row.end());
+    m_pool.resize(m_pool.size() + (capacity - count), 0);
+  }
+}
+
+void LsEngine::add_neighbour(std::uint32_t owner, std::uint32_t j) {
+  Block& b = m_blocks[owner];
+  if (b.count == b.capacity) {
+    // Move the block to the end of the pool with twice the room; the hole is reclaimed by
+    // compact_pool at the next rescaling.
+    const auto offset = static_cast<std::uint32_t>(m_pool.size());
+    m_pool.resize(m_pool.size() + 2 * static_cast<std::size_t>(b.capacity));
+    std::copy_n(m_pool.begin() + b.offset, b.count, m_pool.begin() + offset);
+    b.offset = offset;
+    b.capacity *= 2;
+  }
+  m_pool[b.offset + b.count++] = j;
+}
+
+void LsEngine::remove_neighbour(std::uint32_t owner, std::uint32_t j) {
+  Block& b = m_blocks[owner];
+  std::uint32_t* row = m_pool.data() + b.offset;
+  for (std::uint32_t k = 0; k < b.count; ++k) {
+    if (row[k] == j) {
+      row[k] = row[b.count - 1];
+      --b.count;
+      return;
+    }
+  }
+}
+
+void LsEngine::compact_pool() {
+  std::size_t needed = 0;
+  for (const Block& b : m_blocks) needed += std::max(min_capacity, 2 * b.count);
+  if (m_pool.size() < 3 * needed) return;
+  std::vector<std::uint32_t> pool;
+  pool.reserve(needed);
+  for (Block& b : m_blocks) {
+    const std::uint32_t capacity = std::max(min_capacity, 2 * b.count);
+    const auto offset = static_cast<std::uint32_t>(pool.size());
+    pool.insert(pool.end(), m_pool.begin() + b.offset, m_pool.begin() + b.offset + b.count);
+    pool.resize(pool.size() + (capacity - b.count), 0);
+    b = {offset, b.count, capacity};
+  }
+  m_pool.swap(pool);
+}
+
+void LsEngine::rebuild_grid() {
+  const std::size_t n = m_s.particles.size();
+  double r_min = m_s.neighbourhoods[0].radius;
+  double r_max = r_min;
+  for (const auto& h : m_s.neighbourhoods) {
+    r_min = std::min(r_min, h.radius);
+    r_max = std::max(r_max, h.radius);
+  }
+  // The grid is queried with the slack as extra reach; a rebuild once the slack reaches a
+  // quarter of the smallest neighbourhood keeps the queries of small spheres cheap.
+  m_slack_limit = 0.25 * r_min;
+  Domain domain;
+  domain.lower = m_s.bounds.lower;
+  domain.upper = m_s.bounds.upper;
+  domain.periodic = m_periodic;
+  m_grid.emplace(domain, r_min, r_max, m_slack_limit);
+  m_grid_centre.resize(n);
+  m_grid_radius.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    m_grid->insert(i, m_s.neighbourhoods[i].centre, m_s.neighbourhoods[i].radius);
+    m_grid_centre[i] = m_s.neighbourhoods[i].centre;
+    m_grid_radius[i] = m_s.neighbourhoods[i].radius;
+  }
+  m_slack = 0.0;
+}
+
+// The neighbourhood of i is renewed around its present position; the lists of the spheres
+// that enter or leave it are updated, so the lists stay symmetric.
+void LsEngine::renew(std::uint32_t i) {
+  advance(i);
+  LsParticle& p = m_s.particles[i];
+  p.x += wrap_shift(p.x);
+  LsNeighbourhood& hood = m_s.neighbourhoods[i];
+  hood.centre = p.x;
+  hood.radius = (1.0 + m_c.neighbourhood_margin) * 0.5 * p.a * m_s.scale_at(m_s.time);
+
+  Vec3 drift = hood.centre - m_grid_centre[i];
+  min_image(drift);
+  m_slack = std::max(m_slack, drift.norm() + (hood.radius - m_grid_radius[i]));
+  if (m_slack > m_slack_limit) rebuild_grid();
+
+  const std::uint64_t old_mark = m_epoch;
+  const std::uint64_t new_mark = m_epoch + 1;
+  m_epoch += 2;
+  {
+    const Block& b = m_blocks[i];
+    for (std::uint32_t k = 0; k < b.count; ++k) m_mark[m_pool[b.offset + k]] = old_mark;
+  }
+  m_scratch.clear();
+  const Vec3 c = hood.centre;
+  const double radius = hood.radius;
+  m_grid->for_each_candidate(c, radius, m_slack, [&](std::uint32_t j) {
+    if (j == i || m_mark[j] == new_mark) return;
+    Vec3 d = m_s.neighbourhoods[j].centre - c;
+    min_image(d);
+    const double reach = radius + m_s.neighbourhoods[j].radius;
+    if (d.squaredNorm() >= reach * reach) return;
+    m_scratch.push_back(j);
+    if (m_mark[j] != old_mark) add_neighbour(j, i);
+    m_mark[j] = new_mark;
+  });
+  {
+    const Block b = m_blocks[i];
+    for (std::uint32_t k = 0; k < b.count; ++k) {
+      const std::uint32_t j = m_pool[b.offset + k];
+      if (m_mark[j] == old_mark) remove_neighbour(j, i);
+    }
+  }
+  Block& b = m_blocks[i];
+  b.count = 0;
+  for (std::uint32_t j : m_scratch) add_neighbour(i, j);
+}
+
+double LsEngine::mean_neighbours() const {
+  double total = 0.0;
+  for (const Block& b : m_blocks) total += b.count;
+  return m_blocks.empty() ? 0.0 : total / static_cast<double>(m_blocks.size());
+}
+
+bool LsEngine::neighbour_lists_consistent() const {
+  const std::size_t n = m_s.particles.size();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const Block& b = m_blocks[i];
+    std::vector<std::uint32_t> row(m_pool.begin() + b.offset, m_pool.begin() + b.offset + b.count);
+    std::sort(row.begin(), row.end());
+    if (std::adjacent_find(row.begin(), row.end()) != row.end()) return false;
+    std::vector<std::uint32_t> expected;
+    for (std::uint32_t j = 0; j < n; ++j) {
+      if (j == i) continue;
+      Vec3 d = m_s.neighbourhoods[j].centre - m_s.neighbourhoods[i].centre;
+      min_image(d);
+      const double reach = m_s.neighbourhoods[i].radius + m_s.neighbourhoods[j].radius;
+      if (d.squaredNorm() < reach * reach) expected.push_back(j);
+    }
+    if (row != expected) return false;
+  }
+  return true;
+}
+
+// Prediction ---------------------------------------------------------------------------
+
+// The earliest event of sphere i: a collision with a neighbour, a wall, or leaving its
+// neighbourhood. Neighbours are not told of their collision with i: a pair's collision is
+// always caught by whichever of the two changed last (its trajectory, or its list), because
+// that sphere's own prediction includes the pair, and it is re-predicted whenever its event
+// comes up. Telling them (as one might) only turns more of their events stale.
+LsEngine::Event LsEngine::predict(std::uint32_t i) const {
+  const double now = m_s.time;
+  const double gamma = m_s.growth_rate;
+  const double s_now = m_s.scale_at(now);
+  const LsParticle& p = m_s.particles[i];
+  const Vec3 xi = p.x + p.v * (now - p.t);
+  const Vec3 vi = p.v;
+  const double ai = p.a;
+  Event best{no_collision, no_partner, 0};
+
+  const Block b = m_blocks[i];
+  const std::uint32_t* row = m_pool.data() + b.offset;
+  for (std::uint32_t k = 0; k < b.count; ++k) {
+    const std::uint32_t j = row[k];
+    const LsParticle& q = m_s.particles[j];
+    Vec3 r = q.x + q.v * (now - q.t) - xi;
+    if (m_all_periodic) {
+      for (int a = 0; a < 3; ++a) r[a] -= m_length[a] * nearest_integer(r[a] * m_inverse_length[a]);
+    } else {
+      min_image(r);
+    }
+    const double half_sum = 0.5 * (ai + q.a);
+    const double tau = pair_collision_time(r, q.v - vi, half_sum * s_now, half_sum * gamma);
+    if (tau == no_collision) continue;
+    const double t = now + tau;
+    if (t < best.time) best = {t, static_cast<std::int32_t>(j), m_count[j]};
+  }
+
+  const LsNeighbourhood& hood = m_s.neighbourhoods[i];
+  const double ri = 0.5 * ai * s_now;
+  const double hi = 0.5 * ai * gamma;
+  const double t_exit = now + inner_collision_time(xi - hood.centre, vi, hood.radius - ri, hi);
+  if (t_exit < best.time) best = {t_exit, exit_event, 0};
+
+  for (std::size_t w = 0; w < m_walls.size(); ++w) {
+    const Wall& wall = m_walls[w];
+    double tau = no_collision;
+    if (wall.cylinder) {
+      // A wall the neighbourhood does not reach cannot be hit before the sphere leaves it.
+      if (wall.position - std::hypot(hood.centre.x(), hood.centre.y()) > hood.radius) continue;
+      tau = cylinder_wall_time(xi, vi, wall.position, ri, hi);
+    } else {
+      const double reach_c = wall.outward * (wall.position - hood.centre[wall.axis]);
+      if (reach_c > hood.radius) continue;
+      const double gap0 = wall.outward * (wall.position - xi[wall.axis]) - ri;
+      tau = plane_collision_time(gap0, wall.outward * vi[wall.axis], hi);
+    }
+    const double t = now + tau;
+    if (t < best.time) best = {t, first_wall - static_cast<std::int32_t>(w), 0};
+  }
+  return best;
+}
+
+void LsEngine::predict_all() {
+  const std::size_t n = m_s.particles.size();
+  std::vector<double> times(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    m_events[i] = predict(i);
+    times[i] = m_events[i].time;
+  }
+  m_queue.assign(times);
+}
+
+// Events -------------------------------------------------------------------------------
+
+double LsEngine::opening_speed(double closing) const {
+  // closing > 0: the surfaces approach; elastic in their frame, they open at the same speed.
+  // closing ≤ 0: met already opening (round-off overlap): open twice as fast.
+  return closing > 0.0 ? std::max(closing, m_c.min_opening_speed)
+                       : std::max(m_c.min_opening_speed, -2.0 * closing);
+}
+
+void LsEngine::collide(std::uint32_t i, std::uint32_t j) {
+  advance(i);
+  advance(j);
+  LsParticle& p = m_s.particles[i];
+  LsParticle& q = m_s.particles[j];
+  Vec3 r = q.x - p.x;
+  min_image(r);
+  const double s_now = m_s.scale_at(m_s.time);
+  const double half_sum = 0.5 * (p.a + q.a);
+  const double sigma = half_sum * s_now;
+  const double g = half_sum * m_s.growth_rate;
+  const double dist = r.norm();
+  const double overlap = (sigma - dist) / (std::min(p.a, q.a) * s_now);
+  if (overlap > m_s.max_overlap_rel) {
+    m_s.max_overlap_rel = overlap;
+    if (overlap > m_c.overlap_limit_rel) {
+      throw RunError("ls: spheres " + std::to_string(i) + " and " + std::to_string(j) +
+                     " overlap by " + format_value(overlap) + " of the smaller diameter at a collision (limit " +
+                     format_value(m_c.overlap_limit_rel) + "): round-off beyond tolerance");
+    }
+  }
+  const Vec3 n = r / dist;
+  const double vn = (q.v - p.v).dot(n);
+  const double delta = g + opening_speed(g - vn) - vn;  // change of the relative normal velocity
+  p.v -= (0.5 * delta) * n;
+  q.v += (0.5 * delta) * n;
+  m_kinetic += 0.5 * delta * vn + 0.25 * delta * delta;
+  m_s.window_virial += sigma * 0.5 * delta;
+  ++m_count[i];
+  ++m_count[j];
+}
+
+void LsEngine::hit_wall(std::uint32_t i, std::size_t w) {
+  advance(i);
+  LsParticle& p = m_s.particles[i];
+  const Wall& wall = m_walls[w];
+  const double s_now = m_s.scale_at(m_s.time);
+  const double ri = 0.5 * p.a * s_now;
+  const double h = 0.5 * p.a * m_s.growth_rate;
+  Vec3 n = Vec3::Zero();  // toward the wall
+  double gap = 0.0;
+  if (wall.cylinder) {
+    const double rho = std::hypot(p.x.x(), p.x.y());
+    n = Vec3(p.x.x() / rho, p.x.y() / rho, 0.0);
+    gap = wall.position - rho - ri;
+  } else {
+    n[wall.axis] = wall.outward;
+    gap = wall.outward * (wall.position - p.x[wall.axis]) - ri;
+  }
+  const double overlap = -gap / (p.a * s_now);
+  if (overlap > m_s.max_wall_overlap_rel) {
+    m_s.max_wall_overlap_rel = overlap;
+    if (overlap > m_c.overlap_limit_rel) {
+      throw RunError("ls: sphere " + std::to_string(i) + " overlaps a wall by " + format_value(overlap) +
+                     " of its diameter (limit " + format_value(m_c.overlap_limit_rel) + ")");
+    }
+  }
+  const double w_in = p.v.dot(n);
+  const double w_out = -h - opening_speed(w_in + h);
+  const double before = p.v.squaredNorm();
+  p.v += (w_out - w_in) * n;
+  m_kinetic += 0.5 * (p.v.squaredNorm() - before);
+  ++m_count[i];
+}
+
+std::optional<LsStop> LsEngine::close_window() {
+  const double n = static_cast<double>(m_s.particles.size());
+  const double dt = m_s.time - m_s.window_start;
+  const double kt = (m_s.window_kinetic + m_kinetic) / (3.0 * n);  // mean of the two ends, 2E/(3N)
+  if (dt > 0.0) {
+    m_s.pressure = 1.0 + m_s.window_virial / (3.0 * n * kt * dt);
+    m_s.collision_rate = static_cast<double>(m_s.window_collisions) / (n * dt);
+  } else {
+    m_s.pressure = std::numeric_limits<double>::infinity();
+    m_s.collision_rate = std::numeric_limits<double>::infinity();
+  }
+  m_s.window_start = m_s.time;
+  m_s.window_collisions = 0;
+  m_s.window_virial = 0.0;
+  m_s.window_kinetic = m_kinetic;
+  if (m_s.pressure > m_c.max_pressure) return LsStop::Pressure;
+  if (m_s.collision_rate > m_c.max_collision_rate) return LsStop::CollisionRate;
+  return std::nullopt;
+}
+
+LsStop LsEngine::run(std::int64_t max_events) {
+  if (m_s.particles.empty()) return LsStop::Frozen;
+  const bool rescaling = m_c.rescale_tolerance > 0.0;
+  const double kinetic_limit = (1.0 + m_c.rescale_tolerance) * m_s.kinetic_target;
+  for (std::int64_t k = 0; k < max_events; ++k) {
+    const std::uint32_t i = m_queue.top();
+    const Event e = m_events[i];
+    if (!(e.time < no_collision)) return LsStop::Frozen;
+    m_s.time = e.time;
+    if (e.partner >= 0) {
+      const auto j = static_cast<std::uint32_t>(e.partner);
+      if (m_count[j] != e.partner_count) {
+        // j has collided since: the prediction is void (lazy invalidation).
+        ++m_s.stale;
+        schedule(i);
+        continue;
+      }
+      collide(i, j);
+      ++m_s.events;
+      ++m_s.collisions;
+      schedule(i);
+      schedule(j);
+      if (++m_s.window_collisions >= m_window_target) {
+        if (const auto stop = close_window()) return *stop;
+      }
+    } else if (e.partner == exit_event) {
+      renew(i);
+      ++m_s.events;
+      ++m_s.exits;
+      schedule(i);
+      continue;
+    } else {
+      hit_wall(i, static_cast<std::size_t>(first_wall - e.partner));
+      ++m_s.events;
+      ++m_s.wall_collisions;
+      schedule(i);
+    }
+    if (rescaling && m_kinetic > kinetic_limit) rescale();
+  }
+  return LsStop::EventLimit;
+}
+
+// Global operations --------------------------------------------------------------------
+
+void LsEngine::synchronise() {
+  // Every sphere to the present, periodic images folded back (the neighbourhood moves with
+  // its sphere), and the time base moved to now, so local times stay small and exact.
+  const std::size_t n = m_s.particles.size();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    advance(i);
+    LsParticle& p = m_s.particles[i];
+    const Vec3 shift = wrap_shift(p.x);
+    p.x += shift;
+    m_s.neighbourhoods[i].centre += shift;
+    p.t = 0.0;
+  }
+  m_s.scale = m_s.scale_at(m_s.time);
+  m_s.elapsed += m_s.time;
+  m_s.window_start -= m_s.time;
+  m_s.time = 0.0;
+}
+
+void LsEngine::rescale() {
+  if (m_s.particles.empty()) return;
+  synchronise();
+  const double kinetic = kinetic_energy();
+  if (kinetic > 0.0 && m_s.kinetic_target > 0.0) {
+    const double lambda = std::sqrt(m_s.kinetic_target / kinetic);
+    for (auto& p : m_s.particles) p.v *= lambda;
+    m_s.window_kinetic *= lambda * lambda;
+  }
+  m_kinetic = kinetic_energy();
+  ++m_s.rescales;
+  compact_pool();
+  predict_all();
+}
+
+LsState LsEngine::snapshot() const {
+  LsState s = m_s;
+  for (auto& p : s.particles) {
+    p.x += p.v * (s.time - p.t);
+    p.t = s.time;
+  }
+  return s;
+}
+
+double LsEngine::kinetic_energy() const {
+  double e = 0.0;
+  for (const auto& p : m_s.particles) e += 0.5 * p.v.squaredNorm();
+  return e;
+}
+
+Vec3 LsEngine::momentum() const {
+  Vec3 m = Vec3::Zero();
+  for (const auto& p : m_s.particles) m += p.v;
+  return m;
+}
+
+double LsEngine::packing_fraction() const {
+  const double s = m_s.scale_at(m_s.time);
+  double volume = 0.0;
+  for (const auto& p : m_s.particles) volume += p.a * p.a * p.a;
+  return volume * s * s * s * std::numbers::pi / 6.0 / m_s.bounds.volume();
+}
+
+}  // namespace beadpack

@@ -1,0 +1,159 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The event loop of the Lubachevsky–Stillinger compression (Lubachevsky & Stillinger 1990,
+// J. Stat. Phys. 60:561, doi:10.1007/BF01025983), organised as in Donev, Torquato &
+// Stillinger 2005 (J. Comput. Phys. 202:737, doi:10.1016/j.jcp.2004.08.014, and 202:765,
+// doi:10.1016/j.jcp.2004.08.025): one pending event per sphere in a heap, near-neighbour
+// lists from bounding neighbourhoods (a sphere leaving its neighbourhood is an event that
+// renews its list), delayed position updates. Jamming criteria as in Skoge et al. 2006
+// (Phys. Rev. E 74:041127, doi:10.1103/PhysRevE.74.041127).
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "neighbors/CellGrid.hpp"
+#include "packers/ls/EventQueue.hpp"
+#include "packers/ls/LsState.hpp"
+
+namespace beadpack {
+
+/// How the loop runs and when it stops (internal units, see LsState.hpp).
+struct LsControl {
+  double max_pressure = 1.0e12;       ///< stop when the reduced pressure p = PV/(NkT) exceeds it
+  double max_collision_rate = 1.0e6;  ///< stop when collisions per particle per time unit exceed it
+  /// Neighbourhood radius over sphere radius, minus 1: larger means fewer renewals and
+  /// longer lists.
+  double neighbourhood_margin = 0.3;
+  /// Rescale the velocities to kT = 1 when the kinetic energy has grown by this fraction
+  /// (the growth kicks heat the system); ≤ 0: never rescale.
+  double rescale_tolerance = 0.05;
+  double window_collisions = 2.0;     ///< collisions per particle in one pressure window
+  double overlap_limit_rel = 1.0e-12; ///< an overlap beyond this (over the smaller diameter) is a RunError
+  /// Smallest speed at which a collided pair (or sphere and wall) opens in the frame of the
+  /// growing surfaces, √(kT/m). Guards grazing collisions against round-off (see
+  /// LsEngine.cpp); it changes one collision in ~10⁶ by ~10⁻⁶ kT.
+  double min_opening_speed = 1.0e-6;
+};
+
+/// Why `LsEngine::run` returned.
+enum class LsStop {
+  EventLimit,     ///< processed the events asked for; more to come
+  Pressure,       ///< reduced pressure above LsControl::max_pressure
+  CollisionRate,  ///< collision rate above LsControl::max_collision_rate (also: time stalled)
+  Frozen,         ///< no event ahead (nothing moves and nothing grows)
+};
+
+/// The event-driven hard-sphere system. Owns its state; `state()` is exact (spheres at their
+/// local times), `snapshot()` brings every sphere to the present.
+class LsEngine {
+ public:
+  LsEngine(LsState state, const LsControl& control);
+
+  /// Processes at most `max_events` queue entries; returns why it stopped.
+  LsStop run(std::int64_t max_events);
+
+  const LsState& state() const { return m_s; }
+  /// The state with every sphere moved to the current time.
+  LsState snapshot() const;
+  const LsControl& control() const { return m_c; }
+
+  /// Brings every sphere to the present and scales the velocities so that the kinetic
+  /// energy is `kinetic_target` again; predicts every event anew.
+  void rescale();
+
+  double kinetic_energy() const;  ///< Σ ½|v|², kT
+  Vec3 momentum() const;          ///< Σ v
+  /// Solid volume over the available volume, now.
+  double packing_fraction() const;
+  /// Diameter of sphere i now, d̄.
+  double diameter(std::size_t i) const { return m_s.particles[i].a * m_s.scale_at(m_s.time); }
+  /// Mean length of the neighbour lists.
+  double mean_neighbours() const;
+  /// Every pair whose neighbourhoods overlap is in both lists, and no other (O(N²), tests).
+  bool neighbour_lists_consistent() const;
+
+ private:
+  struct Event {
+    double time;
+    std::int32_t partner;         // ≥ 0: sphere; otherwise kExit or a wall code
+    std::uint32_t partner_count;  // the partner's collision count when predicted
+  };
+  struct Wall {
+    bool cylinder;
+    int axis;        // plane: the axis it is normal to
+    double position; // plane: its coordinate; cylinder: its radius
+    double outward;  // plane: +1 at the upper side, −1 at the lower
+  };
+  struct Block {
+    std::uint32_t offset;
+    std::uint32_t count;
+    std::uint32_t capacity;
+  };
+
+  // Minimum image without branches: a pair straddling a periodic face is common in a small
+  // box, and a mispredicted branch per axis costs more than the whole collision time. Adding
+  // and subtracting 1.5·2^52 rounds to the nearest integer in IEEE double arithmetic (valid
+  // for |x| < 2^51; the build must not use -ffast-math, which would fold it away).
+  static double nearest_integer(double x) {
+    constexpr double magic = 6755399441055744.0;  // 1.5·2^52
+    return (x + magic) - magic;
+  }
+  void min_image(Vec3& d) const {
+    for (int a = 0; a < 3; ++a) {
+      if (!m_periodic[static_cast<std::size_t>(a)]) continue;
+      d[a] -= m_length[a] * nearest_integer(d[a] * m_inverse_length[a]);
+    }
+  }
+  Vec3 wrap_shift(const Vec3& x) const;
+  void advance(std::uint32_t i);
+  Event predict(std::uint32_t i) const;
+  void schedule(std::uint32_t i) {
+    const Event e = predict(i);
+    m_events[i] = e;
+    m_queue.update(i, e.time);
+  }
+  void predict_all();
+  void check_start() const;
+  void collide(std::uint32_t i, std::uint32_t j);
+  void hit_wall(std::uint32_t i, std::size_t wall);
+  void renew(std::uint32_t i);
+  void rebuild_grid();
+  void build_lists();
+  void add_neighbour(std::uint32_t owner, std::uint32_t j);
+  void remove_neighbour(std::uint32_t owner, std::uint32_t j);
+  void compact_pool();
+  void synchronise();
+  std::optional<LsStop> close_window();
+  double opening_speed(double closing) const;
+
+  LsState m_s;
+  LsControl m_c;
+  std::vector<Event> m_events;
+  std::vector<std::uint32_t> m_count;
+  EventQueue m_queue;
+  std::vector<Wall> m_walls;
+
+  std::vector<Block> m_blocks;
+  std::vector<std::uint32_t> m_pool;
+
+  std::optional<CellGrid> m_grid;       // neighbourhood centres as of the last rebuild
+  std::vector<Vec3> m_grid_centre;
+  std::vector<double> m_grid_radius;
+  double m_slack = 0.0;                 // how far any neighbourhood reaches past its grid entry
+  double m_slack_limit = 0.0;           // rebuild beyond this
+  std::vector<std::uint64_t> m_mark;
+  std::uint64_t m_epoch = 2;
+  std::vector<std::uint32_t> m_scratch;
+
+  Vec3 m_length = Vec3::Ones();
+  Vec3 m_inverse_length = Vec3::Ones();
+  std::array<bool, 3> m_periodic{false, false, false};
+  bool m_all_periodic = false;
+  double m_kinetic = 0.0;  // tracked between rescalings
+  std::int64_t m_window_target = 1;
+};
+
+}  // namespace beadpack

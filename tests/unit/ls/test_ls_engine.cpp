@@ -1,0 +1,223 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+//
+// The ls event loop on small systems: conservation laws, the rescaling, the hard-sphere
+// equation of state, and the invariants of the neighbour lists.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "core/Errors.hpp"
+#include "core/Rng.hpp"
+#include "packers/ls/LsEngine.hpp"
+#include "support/Tolerances.hpp"
+
+using namespace beadpack;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+namespace {
+
+/// Spheres of diameter factor `a` (every `large_every`-th one `a_large`) on a jittered cubic
+/// lattice of `side`³ sites filling a periodic box at packing fraction `phi` (s = 1), with
+/// Maxwell velocities at kT = 1 and zero momentum.
+LsState lattice_state(int side, double phi, std::uint64_t seed, double a = 1.0, double a_large = 1.0,
+                      int large_every = 0) {
+  LsState s;
+  const int n = side * side * side;
+  double solid = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double ai = (large_every > 0 && i % large_every == 0) ? a_large : a;
+    solid += std::numbers::pi / 6.0 * ai * ai * ai;
+  }
+  const double box = std::cbrt(solid / phi);
+  const double spacing = box / side;
+  s.bounds.lower = Vec3::Zero();
+  s.bounds.upper = Vec3::Constant(box);
+  s.bounds.periodic = {true, true, true};
+  Rng rng(seed);
+  Vec3 mean = Vec3::Zero();
+  for (int i = 0; i < n; ++i) {
+    LsParticle p;
+    const int ix = i % side, iy = (i / side) % side, iz = i / (side * side);
+    p.a = (large_every > 0 && i % large_every == 0) ? a_large : a;
+    p.x = spacing * Vec3(ix + 0.5, iy + 0.5, iz + 0.5) +
+          0.02 * spacing * Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    p.v = Vec3(rng.normal(), rng.normal(), rng.normal());
+    mean += p.v;
+    s.particles.push_back(p);
+  }
+  mean /= n;
+  double kinetic = 0.0;
+  for (auto& p : s.particles) {
+    p.v -= mean;
+    kinetic += 0.5 * p.v.squaredNorm();
+  }
+  s.kinetic_target = 1.5 * n;
+  for (auto& p : s.particles) p.v *= std::sqrt(s.kinetic_target / kinetic);
+  return s;
+}
+
+/// Smallest gap between any two spheres over the smaller diameter (negative: overlap), O(N²).
+double min_gap_rel(const LsEngine& engine) {
+  const LsState s = engine.snapshot();
+  const Vec3 l = s.bounds.length();
+  double worst = 1e300;
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    for (std::size_t j = i + 1; j < s.particles.size(); ++j) {
+      Vec3 d = s.particles[j].x - s.particles[i].x;
+      for (int a = 0; a < 3; ++a) {
+        if (s.bounds.periodic[static_cast<std::size_t>(a)] && !s.bounds.cylinder) d[a] -= l[a] * std::round(d[a] / l[a]);
+      }
+      const double sigma = 0.5 * (engine.diameter(i) + engine.diameter(j));
+      worst = std::min(worst, (d.norm() - sigma) / std::min(engine.diameter(i), engine.diameter(j)));
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("ls engine: momentum is conserved to round-off in a periodic box", "[ls][engine]") {
+  LsState s = lattice_state(8, 0.35, 7);
+  s.growth_rate = 0.05;
+  LsControl control;
+  control.rescale_tolerance = 0.0;  // rescaling conserves momentum too, but test the collisions alone
+  LsEngine engine(s, control);
+  const Vec3 p0 = engine.momentum();
+  REQUIRE(p0.norm() < 1e-12);
+  REQUIRE(engine.run(200000) == LsStop::EventLimit);
+  REQUIRE(engine.state().collisions > 100000);
+  // Each collision adds equal and opposite kicks; their round-off (~1e-16 of a unit speed)
+  // random-walks over ~1e5 collisions to ~1e-13. The thermal momentum scale is √N·1 ≈ 23.
+  REQUIRE(engine.momentum().norm() < 1e-11);
+}
+
+TEST_CASE("ls engine: the growth kicks heat the system and rescaling restores kT = 1 exactly",
+          "[ls][engine]") {
+  LsState s = lattice_state(6, 0.3, 8);
+  s.growth_rate = 0.1;
+  LsControl control;
+  control.rescale_tolerance = 0.0;
+  LsEngine engine(s, control);
+  const double target = engine.state().kinetic_target;
+  REQUIRE_THAT(engine.kinetic_energy(), WithinRel(target, tol::round_off));
+  engine.run(20000);
+  // Each collision raises the energy by g·(g − v_n) > 0: it must have grown.
+  const double heated = engine.kinetic_energy();
+  REQUIRE(heated > 1.05 * target);
+  const LsState before = engine.snapshot();
+  engine.rescale();
+  REQUIRE_THAT(engine.kinetic_energy(), WithinRel(target, tol::round_off));
+  // Every velocity scaled by the same factor √(target/heated): directions unchanged.
+  const double lambda = std::sqrt(target / heated);
+  for (std::size_t i = 0; i < before.particles.size(); ++i) {
+    const Vec3 expected = lambda * before.particles[i].v;
+    REQUIRE((engine.state().particles[i].v - expected).norm() < tol::round_off * 10.0);
+  }
+  // And the run goes on from the rescaled state without overlaps.
+  engine.run(20000);
+  REQUIRE(min_gap_rel(engine) > -tol::hard_overlap_rel);
+}
+
+TEST_CASE("ls engine: automatic rescaling keeps kT within its tolerance", "[ls][engine]") {
+  LsState s = lattice_state(6, 0.3, 9);
+  s.growth_rate = 0.05;
+  LsControl control;
+  control.rescale_tolerance = 0.05;
+  LsEngine engine(s, control);
+  engine.run(100000);
+  REQUIRE(engine.state().rescales > 0);
+  REQUIRE(engine.kinetic_energy() <= 1.05 * engine.state().kinetic_target * (1 + tol::geometry));
+  REQUIRE(engine.kinetic_energy() >= engine.state().kinetic_target * (1 - tol::geometry));
+}
+
+TEST_CASE("ls engine: the collision virial gives the Carnahan-Starling pressure at fixed size",
+          "[ls][engine]") {
+  // Hard-sphere fluid, γ = 0: PV/(NkT) = (1 + φ + φ² − φ³)/(1 − φ)³ (Carnahan & Starling 1969,
+  // J. Chem. Phys. 51:635), accurate to < 0.5 % below φ = 0.5 against simulation. A window of
+  // 100 collisions per particle for N = 512 has ~1 % statistical error; 3 % covers both plus
+  // the finite size.
+  for (double phi : {0.3, 0.45}) {
+    LsState s = lattice_state(8, phi, 10);
+    s.growth_rate = 0.0;
+    LsControl control;
+    control.window_collisions = 100.0;
+    LsEngine engine(s, control);
+    const auto n = static_cast<std::int64_t>(s.particles.size());
+    engine.run(200 * n);  // melt the lattice, then measure over the next window
+    const double equilibrated = engine.state().collisions;
+    REQUIRE(equilibrated > 0);
+    while (engine.state().collisions < 200 * n) engine.run(1000);
+    const double p = engine.state().pressure;
+    const double expected = (1 + phi + phi * phi - phi * phi * phi) / std::pow(1 - phi, 3);
+    INFO("phi " << phi << ": p " << p << ", Carnahan-Starling " << expected);
+    REQUIRE_THAT(p, WithinRel(expected, 0.03));
+    // No growth, no heating: the energy is conserved exactly by elastic collisions.
+    REQUIRE_THAT(engine.kinetic_energy(), WithinRel(engine.state().kinetic_target, 1e-10));
+  }
+}
+
+TEST_CASE("ls engine: neighbour lists stay complete and symmetric through renewals, 1:3 mixture",
+          "[ls][engine]") {
+  // Every 9th sphere three times larger (so no two large ones are lattice neighbours); fast
+  // growth and a small margin force many renewals and grid rebuilds.
+  LsState s = lattice_state(8, 0.15, 11, 1.0, 3.0, 9);
+  s.growth_rate = 0.05;
+  LsControl control;
+  control.neighbourhood_margin = 0.15;
+  LsEngine engine(s, control);
+  REQUIRE(engine.neighbour_lists_consistent());
+  for (int round = 0; round < 5; ++round) {
+    engine.run(30000);
+    REQUIRE(engine.neighbour_lists_consistent());
+  }
+  REQUIRE(engine.state().exits > 1000);
+  REQUIRE(engine.packing_fraction() > 0.3);
+  REQUIRE(min_gap_rel(engine) > -tol::hard_overlap_rel);
+}
+
+TEST_CASE("ls engine: an overlapping start is refused", "[ls][engine]") {
+  LsState s = lattice_state(4, 0.3, 13);
+  s.particles[1].x = s.particles[0].x + Vec3(0.5, 0, 0);
+  REQUIRE_THROWS_AS(LsEngine(s, LsControl{}), RunError);
+}
+
+TEST_CASE("ls engine: spheres growing in a cylinder stay inside and apart", "[ls][engine]") {
+  LsState s;
+  s.bounds.cylinder = true;
+  s.bounds.cylinder_radius = 4.0;
+  s.bounds.periodic = {false, false, false};
+  s.bounds.lower = Vec3(-4, -4, 0);
+  s.bounds.upper = Vec3(4, 4, 8);
+  Rng rng(12);
+  for (double x = -3.25; x <= 3.25; x += 1.3) {
+    for (double y = -3.25; y <= 3.25; y += 1.3) {
+      if (std::hypot(x, y) > 4.0 - 0.6) continue;
+      for (double z = 0.65; z < 8.0 - 0.6; z += 1.3) {
+        LsParticle p;
+        p.x = Vec3(x, y, z);
+        p.v = Vec3(rng.normal(), rng.normal(), rng.normal());
+        s.particles.push_back(p);
+      }
+    }
+  }
+  s.kinetic_target = 0.0;
+  for (const auto& p : s.particles) s.kinetic_target += 0.5 * p.v.squaredNorm();
+  s.growth_rate = 0.05;
+  LsEngine engine(s, LsControl{});
+  engine.run(200000);
+  REQUIRE(engine.state().wall_collisions > 1000);
+  REQUIRE(engine.packing_fraction() > 0.4);
+  const LsState now = engine.snapshot();
+  for (std::size_t i = 0; i < now.particles.size(); ++i) {
+    const Vec3& x = now.particles[i].x;
+    const double r = 0.5 * engine.diameter(i);
+    const double rel = 1.0 / engine.diameter(i);
+    REQUIRE((4.0 - std::hypot(x.x(), x.y()) - r) * rel > -tol::hard_overlap_rel);
+    REQUIRE((x.z() - r) * rel > -tol::hard_overlap_rel);
+    REQUIRE((8.0 - x.z() - r) * rel > -tol::hard_overlap_rel);
+  }
+  REQUIRE(min_gap_rel(engine) > -tol::hard_overlap_rel);
+  REQUIRE(engine.neighbour_lists_consistent());
+}
