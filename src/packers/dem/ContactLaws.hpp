@@ -32,6 +32,16 @@
 
 #include "core/Vec3.hpp"
 
+// The evaluators are called from inside OpenMP-outlined loops, where GCC's inliner gives up
+// early; they are small and hot, so force them inline.
+#if defined(__GNUC__)
+#define BEADPACK_HOT_INLINE [[gnu::always_inline]] inline
+#define BEADPACK_HOT_LAMBDA __attribute__((always_inline))
+#else
+#define BEADPACK_HOT_INLINE inline
+#define BEADPACK_HOT_LAMBDA
+#endif
+
 namespace beadpack::dem {
 
 /// Contact state shared by the laws: overlap and the effective mass and radius of the pair.
@@ -56,19 +66,19 @@ struct HertzNormal {
     double y_eff;       ///< Y* = E / (2 (1 − ν²)) for two bodies of one material, Pa
     double g_eff;       ///< G* = E / (4 (2 − ν)(1 + ν)), Pa
     double eta;         ///< dimensionless damping giving the restitution (hertz_damping_for)
+    /// √(k_t / (3/2 k_n)) = √(4 G*/Y*): the tangential dashpot over the normal one, for the
+    /// same damping ratio (γ ∝ √(m k), 3/2 k_n being the normal spring's tangent stiffness).
+    double tangential_damping_ratio;
   };
   Params p;
 
-  NormalResult evaluate(const ContactGeometry& c) const {
-    const double a = std::sqrt(c.r_eff * c.overlap);      // contact radius, m
+  BEADPACK_HOT_INLINE NormalResult evaluate(const ContactGeometry& c) const {
+    const double a = std::sqrt(c.r_eff * c.overlap);      // √(R* δ), m
     const double k_n = 4.0 / 3.0 * p.y_eff * a;           // secant stiffness, N/m
     // η √(m* K) δ^{1/4} = η √(m* · 4/3 Y* √(R* δ)) = η √(m* k_n).
     const double gamma_n = p.eta * std::sqrt(c.m_eff * k_n);
-    const double k_t = 8.0 * p.g_eff * a;
-    // Same damping ratio for the tangential spring: γ ∝ √(m k) (the tangent stiffness of
-    // the normal spring is 3/2 k_n).
-    const double gamma_t = gamma_n * std::sqrt(k_t / (1.5 * k_n));
-    return {k_n * c.overlap + gamma_n * c.overlap_rate, k_t, gamma_t};
+    return {k_n * c.overlap + gamma_n * c.overlap_rate, 8.0 * p.g_eff * a,
+            gamma_n * p.tangential_damping_ratio};
   }
 };
 
@@ -80,7 +90,7 @@ struct LinearNormal {
   };
   Params p;
 
-  NormalResult evaluate(const ContactGeometry& c) const {
+  BEADPACK_HOT_INLINE NormalResult evaluate(const ContactGeometry& c) const {
     const double gamma_n = 2.0 * p.xi * std::sqrt(p.k_n * c.m_eff);
     // k_t = 2/7 k_n makes the tangential oscillation (with rotation) as fast as the normal
     // one (the classic choice, LAMMPS gran/hooke/history's default).
@@ -99,7 +109,7 @@ struct TangentialSpring {
 
   /// Updates the spring `shear` (m, kept in the tangent plane) by the tangential slip
   /// velocity `v_t` over `dt`, and returns the tangential force on i (N).
-  Vec3 evaluate(Vec3& shear, const Vec3& n, const Vec3& v_t, const NormalResult& nr,
+  BEADPACK_HOT_INLINE Vec3 evaluate(Vec3& shear, const Vec3& n, const Vec3& v_t, const NormalResult& nr,
                 double dt) const {
     // Rotate the stored spring into the current tangent plane, keeping its length, so that a
     // rotating contact carries its history (LIGGGHTS tangential_history does the same).
@@ -130,7 +140,7 @@ struct RollingModelA {
 
   /// Torque on i (N m); the other body gets its negative. `w_rel` = ω_i − ω_j (rad/s);
   /// `inv_inertia_sum` = 1/I_i + 1/I_j (1/(kg m²), 1/I_i for a wall).
-  Vec3 evaluate(const Vec3& n, const Vec3& w_rel, double r_eff, double normal_force,
+  BEADPACK_HOT_INLINE Vec3 evaluate(const Vec3& n, const Vec3& w_rel, double r_eff, double normal_force,
                 double inv_inertia_sum, double dt) const {
     const Vec3 w_roll = w_rel - n * n.dot(w_rel);  // torsion is not resisted (model A)
     const double w = w_roll.norm();

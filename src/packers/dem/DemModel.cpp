@@ -33,6 +33,7 @@ ContactModel make_contact_model(const Material& material) {
   m.hertz.eta = material.normal_model == Material::NormalModel::Hertz
                     ? hertz_damping_for(material.restitution)
                     : 0.0;
+  m.hertz.tangential_damping_ratio = std::sqrt(4.0 * m.hertz.g_eff / m.hertz.y_eff);
   m.linear.k_n = material.stiffness;
   m.linear.xi = linear_damping_ratio(material.restitution);
   return m;

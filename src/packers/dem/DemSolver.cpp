@@ -153,7 +153,7 @@ struct Kernel {
         const Vec3 wi = ww[i];
         const double mi = 1.0 / inv_m[i];
         unsigned touched = 0;
-        walls.for_each_contact(xi, ri, [&](int slot, const Vec3& nrm, double overlap) {
+        walls.for_each_contact(xi, ri, [&](int slot, const Vec3& nrm, double overlap) BEADPACK_HOT_LAMBDA {
           touched |= 1u << slot;
           const Vec3 v_c = vi + (ri * wi).cross(nrm);
           const double rate = v_c.dot(nrm);

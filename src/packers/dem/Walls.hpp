@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "core/Vec3.hpp"
+#include "packers/dem/ContactLaws.hpp"
 
 namespace beadpack::dem {
 
@@ -21,13 +22,13 @@ struct CylinderWalls {
   /// Calls visit(slot, n, overlap) for each wall that sphere (x, r) touches; n is the unit
   /// normal from the centre towards the wall.
   template <class Visit>
-  void for_each_contact(const Vec3& x, double r, Visit&& visit) const {
+  BEADPACK_HOT_INLINE void for_each_contact(const Vec3& x, double r, Visit&& visit) const {
     visit_slot(x, r, 0, visit);
     visit_slot(x, r, 1, visit);
   }
   /// Overlap with wall `slot` (≤ 0: clear) and the normal towards it.
   template <class Visit>
-  void visit_slot(const Vec3& x, double r, int slot, Visit&& visit) const {
+  BEADPACK_HOT_INLINE void visit_slot(const Vec3& x, double r, int slot, Visit&& visit) const {
     if (slot == 0) {
       if (x.z() < r) visit(0, Vec3(0.0, 0.0, -1.0), r - x.z());
       return;
@@ -50,11 +51,11 @@ struct BoxWalls {
   bool periodic_y = false;
 
   template <class Visit>
-  void for_each_contact(const Vec3& x, double r, Visit&& visit) const {
+  BEADPACK_HOT_INLINE void for_each_contact(const Vec3& x, double r, Visit&& visit) const {
     for (int slot = 0; slot < count; ++slot) visit_slot(x, r, slot, visit);
   }
   template <class Visit>
-  void visit_slot(const Vec3& x, double r, int slot, Visit&& visit) const {
+  BEADPACK_HOT_INLINE void visit_slot(const Vec3& x, double r, int slot, Visit&& visit) const {
     const int axis = slot / 2;
     if ((axis == 0 && periodic_x) || (axis == 1 && periodic_y)) return;
     const bool upper = (slot % 2) == 1;
