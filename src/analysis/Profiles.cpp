@@ -4,6 +4,7 @@
 #include "analysis/Profiles.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -27,8 +28,13 @@ PlanarProfile planar_profile(const Packing& packing, const Region& cross_section
   const long count = static_cast<long>(std::floor(z_top / spacing));
   std::vector<double> area(static_cast<std::size_t>(std::max(0L, count)), 0.0);
   const double region_r = cross_section.radius;
-  for (std::size_t i = 0; i < packing.size(); ++i) {
-    const Vec3& c = packing.x[i];
+  // Along a periodic z (the planes then span one period, z_top) a sphere poking through the
+  // top also cuts the lowest planes, and the other way round: its images count too.
+  const bool periodic_z = cross_section.shape == Region::Shape::Box && cross_section.open[2];
+  const std::array<double, 3> images{0.0, -z_top, z_top};
+  for (std::size_t n = 0; n < (periodic_z ? 3u : 1u) * packing.size(); ++n) {
+    const std::size_t i = n % packing.size();
+    const Vec3 c = packing.x[i] + Vec3(0.0, 0.0, images[n / packing.size()]);
     const double r = packing.r[i];
     auto [first, last] = planes_between(c.z() - r, c.z() + r, spacing);
     first = std::max(first, 0L);

@@ -23,6 +23,7 @@ struct PlanarProfile {
 
 /// Planes at z = (k + ½)·spacing from the base up to `z_top`, each cut through the container's
 /// cross-section (`cross_section`, whose z range is ignored); mean and sd over z_lo ≤ z ≤ z_hi.
+/// A box section open (periodic) along z takes `z_top` as the period and counts images.
 PlanarProfile planar_profile(const Packing& packing, const Region& cross_section, double z_top,
                              double spacing, double z_lo, double z_hi);
 
