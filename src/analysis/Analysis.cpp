@@ -27,7 +27,8 @@ AnalysisResult analyze_packing(const Packing& packing, const AnalysisSettings& s
   if (out.species_names.empty()) out.species_names.push_back("1");
   out.contact_gap = settings.contact_gap();
   if (!(out.contact_gap >= 0.0)) {
-    throw InputError("analysis.gap = " + format_value(out.contact_gap) + " m: the contact gap must be >= 0");
+    throw InputError("analysis.gap = " + format_value(out.contact_gap) +
+                     " m: the contact gap must be >= 0");
   }
   out.capillary_radius = window_front_radius(settings);
   if (packing.size() == 0) throw InputError("the packing has no particles to analyse");
@@ -42,13 +43,14 @@ AnalysisResult analyze_packing(const Packing& packing, const AnalysisSettings& s
                                sensor.lower.z(), sensor.upper.z());
   if (packing.container.is_cylinder()) {
     const double d_max = 2.0 * packing.max_radius();
-    out.radial = radial_profile(packing, packing.container.radius(), 0.25 * d_max,
-                                sensor.lower.z(), sensor.upper.z(), 0.25 * d_max);
+    out.radial = radial_profile(packing, packing.container.radius(), 0.25 * d_max, sensor.lower.z(),
+                                sensor.upper.z(), 0.25 * d_max);
   }
 
   const Contacts contacts = find_contacts(packing, out.contact_gap);
   out.contacts = contacts.size();
-  out.exact_contacts = static_cast<std::size_t>(std::count(contacts.exact.begin(), contacts.exact.end(), 1));
+  out.exact_contacts =
+      static_cast<std::size_t>(std::count(contacts.exact.begin(), contacts.exact.end(), 1));
   out.coordination = compute_coordination(packing, contacts, sensor, false);
   out.coordination_exact = compute_coordination(packing, contacts, sensor, true);
   out.networks.emplace_back("all", compute_network(packing, contacts, std::nullopt, sensor));

@@ -26,14 +26,14 @@ namespace beadpack {
 struct AnalysisResult {
   std::size_t particles = 0;
   std::vector<std::string> species_names;
-  double contact_gap = 0.0;       ///< m
-  double capillary_radius = 0.0;  ///< r_c of the window model, m (gap / 2 when a gap is given)
-  std::size_t contacts = 0;       ///< pairs at the gap
-  std::size_t exact_contacts = 0; ///< pairs at gap 0
+  double contact_gap = 0.0;        ///< m
+  double capillary_radius = 0.0;   ///< r_c of the window model, m (gap / 2 when a gap is given)
+  std::size_t contacts = 0;        ///< pairs at the gap
+  std::size_t exact_contacts = 0;  ///< pairs at gap 0
   PackingFractions fractions;
   PlanarProfile profile;
-  RadialProfile radial;           ///< cylinders only (empty for a box)
-  Coordination coordination;      ///< at the gap
+  RadialProfile radial;       ///< cylinders only (empty for a box)
+  Coordination coordination;  ///< at the gap
   Coordination coordination_exact;
   std::vector<std::pair<std::string, NetworkStats>> networks;  ///< "all", then "A-A" per species
   Windows windows;

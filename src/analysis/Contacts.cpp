@@ -30,8 +30,8 @@ Contacts find_contacts(const Packing& packing, double gap) {
   // The builder keeps pairs strictly closer than r_i + r_j + skin; the skin is widened by the
   // round-off allowance so that pairs at exactly the gap (lattices) are not lost.
   const double slack = 2.0 * exact_contact_rel * packing.max_radius();
-  const NeighborList list =
-      build_neighbor_list(domain, packing.x, packing.r, gap + 2.0 * slack, NeighborList::Kind::Half);
+  const NeighborList list = build_neighbor_list(domain, packing.x, packing.r, gap + 2.0 * slack,
+                                                NeighborList::Kind::Half);
   for (std::size_t a = 0; a < packing.size(); ++a) {
     for (std::uint32_t b : list.of(a)) {
       const double sum = packing.r[a] + packing.r[b];

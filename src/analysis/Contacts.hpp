@@ -21,12 +21,12 @@ inline constexpr double exact_contact_rel = 1e-9;
 /// Every pair (i < j) whose surface gap is at most `gap` (plus the round-off allowance), with
 /// the separations. Minimum image on periodic box axes.
 struct Contacts {
-  double gap = 0.0;                  ///< m
-  std::vector<std::uint32_t> i;      ///< lower index of each pair
-  std::vector<std::uint32_t> j;      ///< higher index
-  std::vector<double> distance;      ///< centre distance |x_i − x_j| (minimum image), m
-  std::vector<double> separation;    ///< surface gap distance − r_i − r_j (< 0: overlap), m
-  std::vector<std::uint8_t> exact;   ///< 1 when the pair also touches at gap 0
+  double gap = 0.0;                 ///< m
+  std::vector<std::uint32_t> i;     ///< lower index of each pair
+  std::vector<std::uint32_t> j;     ///< higher index
+  std::vector<double> distance;     ///< centre distance |x_i − x_j| (minimum image), m
+  std::vector<double> separation;   ///< surface gap distance − r_i − r_j (< 0: overlap), m
+  std::vector<std::uint8_t> exact;  ///< 1 when the pair also touches at gap 0
 
   std::size_t size() const { return i.size(); }
 };

@@ -77,7 +77,8 @@ std::vector<double> mean_radii(const Packing& packing) {
     sum[packing.species[i]] += packing.r[i];
     n[packing.species[i]] += 1.0;
   }
-  for (std::size_t s = 0; s < ns; ++s) sum[s] = n[s] > 0 ? sum[s] / n[s] : std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t s = 0; s < ns; ++s)
+    sum[s] = n[s] > 0 ? sum[s] / n[s] : std::numeric_limits<double>::quiet_NaN();
   return sum;
 }
 }  // namespace

@@ -19,7 +19,8 @@ double fill_height(const Packing& packing) {
   if (packing.size() == 0) return 0.0;
   const double d_max = 2.0 * packing.max_radius();
   double highest = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < packing.size(); ++i) highest = std::max(highest, packing.x[i].z() + packing.r[i]);
+  for (std::size_t i = 0; i < packing.size(); ++i)
+    highest = std::max(highest, packing.x[i].z() + packing.r[i]);
   double sum = 0.0;
   std::size_t count = 0;
   for (std::size_t i = 0; i < packing.size(); ++i) {
@@ -66,7 +67,8 @@ Region sensor_region(const Packing& packing, const AnalysisSettings::SensorInset
 
 double solid_volume_in(const Packing& packing, const Region& region) {
   double v = 0.0;
-  for (std::size_t i = 0; i < packing.size(); ++i) v += region.sphere_volume(packing.x[i], packing.r[i]);
+  for (std::size_t i = 0; i < packing.size(); ++i)
+    v += region.sphere_volume(packing.x[i], packing.r[i]);
   return v;
 }
 

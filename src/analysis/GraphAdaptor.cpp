@@ -12,8 +12,9 @@
 namespace beadpack {
 
 namespace {
-using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
-                                    boost::property<boost::edge_index_t, std::size_t>>;
+using Graph =
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                          boost::property<boost::edge_index_t, std::size_t>>;
 using Vertex = boost::graph_traits<Graph>::vertex_descriptor;
 using Edge = boost::graph_traits<Graph>::edge_descriptor;
 
@@ -36,7 +37,8 @@ class ImageVisitor : public boost::default_bfs_visitor {
     (*m_image)[boost::target(e, g)] = (*m_image)[boost::source(e, g)] + step(e, g);
   }
   void non_tree_edge(Edge e, const Graph& g) const {
-    if ((*m_image)[boost::target(e, g)] != (*m_image)[boost::source(e, g)] + step(e, g)) *m_wraps = true;
+    if ((*m_image)[boost::target(e, g)] != (*m_image)[boost::source(e, g)] + step(e, g))
+      *m_wraps = true;
   }
 
  private:
@@ -62,7 +64,8 @@ ComponentLabels connected_components(std::size_t nodes, std::span<const std::uin
   return out;
 }
 
-std::vector<std::uint8_t> wrapping_components(std::size_t nodes, std::span<const std::uint32_t> from,
+std::vector<std::uint8_t> wrapping_components(std::size_t nodes,
+                                              std::span<const std::uint32_t> from,
                                               std::span<const std::uint32_t> to,
                                               std::span<const std::int32_t> shift,
                                               const ComponentLabels& components) {
@@ -70,7 +73,8 @@ std::vector<std::uint8_t> wrapping_components(std::size_t nodes, std::span<const
   std::vector<std::uint8_t> wraps(components.count, 0);
   std::vector<std::int64_t> image(nodes, 0);
   std::vector<boost::default_color_type> color(nodes, boost::white_color);
-  auto color_map = boost::make_iterator_property_map(color.begin(), boost::get(boost::vertex_index, g));
+  auto color_map =
+      boost::make_iterator_property_map(color.begin(), boost::get(boost::vertex_index, g));
   boost::queue<Vertex> queue;
   for (Vertex s = 0; s < nodes; ++s) {
     if (color[s] != boost::white_color) continue;

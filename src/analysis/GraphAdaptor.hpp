@@ -23,7 +23,8 @@ ComponentLabels connected_components(std::size_t nodes, std::span<const std::uin
 /// Which components wrap around a periodic axis. Edge k joins `from[k]` to the image of
 /// `to[k]` shifted by `shift[k]` periods; a component wraps when it holds a cycle whose shifts
 /// do not sum to 0 (it is connected to its own periodic image). One flag per component.
-std::vector<std::uint8_t> wrapping_components(std::size_t nodes, std::span<const std::uint32_t> from,
+std::vector<std::uint8_t> wrapping_components(std::size_t nodes,
+                                              std::span<const std::uint32_t> from,
                                               std::span<const std::uint32_t> to,
                                               std::span<const std::int32_t> shift,
                                               const ComponentLabels& components);

@@ -44,8 +44,8 @@ NetworkStats compute_network(const Packing& packing, const Contacts& contacts,
   s.components = comp.count;
   std::vector<std::size_t> size(comp.count, 0);
   for (auto l : comp.label) ++size[l];
-  s.largest_fraction =
-      static_cast<double>(*std::max_element(size.begin(), size.end())) / static_cast<double>(s.nodes);
+  s.largest_fraction = static_cast<double>(*std::max_element(size.begin(), size.end())) /
+                       static_cast<double>(s.nodes);
   std::map<std::size_t, std::size_t> histogram;
   for (auto n : size) ++histogram[n];
   s.size_distribution.assign(histogram.begin(), histogram.end());

@@ -18,15 +18,16 @@
 namespace beadpack {
 
 struct NetworkStats {
-  std::size_t nodes = 0;       ///< particles in the network
-  std::size_t edges = 0;       ///< contacts between them
-  std::size_t components = 0;  ///< connected clusters, single particles included
+  std::size_t nodes = 0;          ///< particles in the network
+  std::size_t edges = 0;          ///< contacts between them
+  std::size_t components = 0;     ///< connected clusters, single particles included
   double largest_fraction = 0.0;  ///< particles in the largest cluster over `nodes`
   /// One cluster reaches both the bottom (some member with z − r ≤ sensor bottom) and the top
   /// (z + r ≥ sensor top) of the sensor; along a periodic z axis: a cluster that wraps onto
   /// its own periodic image.
   bool spans = false;
-  std::vector<std::pair<std::size_t, std::size_t>> size_distribution;  ///< (size, clusters), by size
+  std::vector<std::pair<std::size_t, std::size_t>>
+      size_distribution;  ///< (size, clusters), by size
 };
 
 /// The network of the particles of `species` (all particles when empty) joined by the

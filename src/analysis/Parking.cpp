@@ -110,7 +110,8 @@ Adsorption::State Adsorption::analyse(std::vector<ProposalCap>& caps) const {
   }
   // A circle that meets no other has its whole rim uncovered (equal caps cannot contain one
   // another), so room is left; so it is when any meeting point is uncovered.
-  if (std::any_of(meetings.begin(), meetings.end(), [](std::size_t m) { return m == 0; })) return State::Open;
+  if (std::any_of(meetings.begin(), meetings.end(), [](std::size_t m) { return m == 0; }))
+    return State::Open;
   if (free_vertices.empty()) return State::Saturated;
 
   // Boundary arcs: along each circle, between consecutive free vertices, the arc is boundary
@@ -145,7 +146,8 @@ Adsorption::State Adsorption::analyse(std::vector<ProposalCap>& caps) const {
       double t1 = k + 1 < on.size() ? on[k + 1].first : on[0].first + 2.0 * pi;
       if (t1 <= t0) t1 += 2.0 * pi;
       if (!free(on_circle(i, 0.5 * (t0 + t1), e1, e2), i)) continue;
-      if (t1 - t0 > pi) return State::Open;  // a long arc: the containment argument needs short ones
+      if (t1 - t0 > pi)
+        return State::Open;  // a long arc: the containment argument needs short ones
       const std::size_t va = on[k].second;
       const std::size_t vb = on[(k + 1) % on.size()].second;
       parent[root(va)] = root(vb);
@@ -256,7 +258,8 @@ int fejes_toth_bound(double min_angle) {
   const double k = 6.0 * omega / pi;
   if (k <= 1.0) return std::numeric_limits<int>::max();
   const double n = 2.0 * k / (k - 1.0);
-  if (n >= static_cast<double>(std::numeric_limits<int>::max())) return std::numeric_limits<int>::max();
+  if (n >= static_cast<double>(std::numeric_limits<int>::max()))
+    return std::numeric_limits<int>::max();
   return std::max(2, static_cast<int>(std::floor(n + 1e-9)));
 }
 
@@ -317,8 +320,10 @@ Parking compute_parking(const Packing& packing, const Contacts& contacts, int tr
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     const std::size_t a = contacts.i[k];
     const std::size_t b = contacts.j[k];
-    if (packing.species[a] == out.large && packing.species[b] == out.small) add(a, b, contacts.distance[k]);
-    if (packing.species[b] == out.large && packing.species[a] == out.small) add(b, a, contacts.distance[k]);
+    if (packing.species[a] == out.large && packing.species[b] == out.small)
+      add(a, b, contacts.distance[k]);
+    if (packing.species[b] == out.large && packing.species[a] == out.small)
+      add(b, a, contacts.distance[k]);
   }
   for (std::size_t i = 0; i < packing.size(); ++i) {
     if (packing.species[i] != out.large) continue;

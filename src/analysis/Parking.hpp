@@ -40,14 +40,14 @@ ParkingNumber random_parking_number(double size_ratio, int trials, std::uint64_t
 /// particle its small neighbours (contacts at the analysis gap) against the bound that holds
 /// for the radii and centre distances it actually has.
 struct Parking {
-  std::size_t large = 0;        ///< species index
+  std::size_t large = 0;  ///< species index
   std::size_t small = 0;
   double size_ratio = 1.0;
   ParkingNumber parking;
   int upper_bound = 0;
-  std::size_t max_count = 0;    ///< most small neighbours of one large particle
-  std::size_t violations = 0;   ///< large particles with more than their bound (0 if physical)
-  std::size_t checked = 0;      ///< large particles checked
+  std::size_t max_count = 0;   ///< most small neighbours of one large particle
+  std::size_t violations = 0;  ///< large particles with more than their bound (0 if physical)
+  std::size_t checked = 0;     ///< large particles checked
 };
 
 Parking compute_parking(const Packing& packing, const Contacts& contacts, int trials,

@@ -16,7 +16,8 @@ namespace beadpack {
 namespace {
 // Planes k = first..last with z_k = (k + ½)·spacing inside [lo, hi].
 std::pair<long, long> planes_between(double lo, double hi, double spacing) {
-  return {static_cast<long>(std::ceil(lo / spacing - 0.5)), static_cast<long>(std::floor(hi / spacing - 0.5))};
+  return {static_cast<long>(std::ceil(lo / spacing - 0.5)),
+          static_cast<long>(std::floor(hi / spacing - 0.5))};
 }
 }  // namespace
 
@@ -40,8 +41,8 @@ PlanarProfile planar_profile(const Packing& packing, const Region& cross_section
     first = std::max(first, 0L);
     last = std::min(last, count - 1);
     // A sphere well inside a cylinder's wall contributes whole discs.
-    const bool whole = cross_section.shape == Region::Shape::Cylinder &&
-                       std::hypot(c.x(), c.y()) + r <= region_r;
+    const bool whole =
+        cross_section.shape == Region::Shape::Cylinder && std::hypot(c.x(), c.y()) + r <= region_r;
     for (long k = first; k <= last; ++k) {
       const double t = (static_cast<double>(k) + 0.5) * spacing - c.z();
       const double s2 = r * r - t * t;
@@ -66,7 +67,10 @@ PlanarProfile planar_profile(const Packing& packing, const Region& cross_section
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   p.mean = n ? sum / static_cast<double>(n) : nan;
-  const double var = n > 1 ? std::max(0.0, (sum2 - sum * sum / static_cast<double>(n)) / static_cast<double>(n - 1)) : nan;
+  const double var =
+      n > 1
+          ? std::max(0.0, (sum2 - sum * sum / static_cast<double>(n)) / static_cast<double>(n - 1))
+          : nan;
   p.sd_percent = n > 1 && p.mean > 0.0 ? 100.0 * std::sqrt(var) / p.mean : nan;
   return p;
 }

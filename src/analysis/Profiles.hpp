@@ -14,11 +14,11 @@
 namespace beadpack {
 
 struct PlanarProfile {
-  double spacing = 0.0;        ///< distance between planes, m
-  std::vector<double> z;       ///< plane heights, m
-  std::vector<double> phi;     ///< solid area fraction of each plane
-  double mean = 0.0;           ///< mean φ over the planes inside [z_lo, z_hi]
-  double sd_percent = 0.0;     ///< their sd (sample) as % of the mean
+  double spacing = 0.0;     ///< distance between planes, m
+  std::vector<double> z;    ///< plane heights, m
+  std::vector<double> phi;  ///< solid area fraction of each plane
+  double mean = 0.0;        ///< mean φ over the planes inside [z_lo, z_hi]
+  double sd_percent = 0.0;  ///< their sd (sample) as % of the mean
 };
 
 /// Planes at z = (k + ½)·spacing from the base up to `z_top`, each cut through the container's
@@ -28,9 +28,9 @@ PlanarProfile planar_profile(const Packing& packing, const Region& cross_section
                              double spacing, double z_lo, double z_hi);
 
 struct RadialProfile {
-  double width = 0.0;          ///< shell width, m
-  std::vector<double> rho;     ///< shell mid-radii, m
-  std::vector<double> phi;     ///< solid fraction of each shell
+  double width = 0.0;       ///< shell width, m
+  std::vector<double> rho;  ///< shell mid-radii, m
+  std::vector<double> phi;  ///< solid fraction of each shell
 };
 
 /// Coaxial shells of `width` from the axis to the wall of a cylinder of radius `radius`, the

@@ -61,7 +61,8 @@ Vec3 bound(const Region& g, const Vec3& v, double sign) {
 }  // namespace
 
 double Region::sphere_volume(const Vec3& centre, double r) const {
-  if (shape == Shape::Cylinder) return sphere_cylinder_volume(centre, r, radius, lower.z(), upper.z());
+  if (shape == Shape::Cylinder)
+    return sphere_cylinder_volume(centre, r, radius, lower.z(), upper.z());
   return sphere_box_volume(centre, r, bound(*this, lower, -1.0), bound(*this, upper, 1.0));
 }
 

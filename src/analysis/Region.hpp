@@ -15,9 +15,9 @@ namespace beadpack {
 struct Region {
   enum class Shape { Cylinder, Box };
   Shape shape = Shape::Cylinder;
-  double radius = 0.0;                         ///< cylinder, m
-  Vec3 lower = Vec3::Zero();                   ///< box corner (cylinder: only z is used), m
-  Vec3 upper = Vec3::Zero();                   ///< m
+  double radius = 0.0;                            ///< cylinder, m
+  Vec3 lower = Vec3::Zero();                      ///< box corner (cylinder: only z is used), m
+  Vec3 upper = Vec3::Zero();                      ///< m
   std::array<bool, 3> open{false, false, false};  ///< box: periodic axis, whole period
 
   static Region cylinder(double radius, double z0, double z1);

@@ -40,7 +40,8 @@ Windows compute_windows(const Packing& packing, const Contacts& contacts, const 
                         double rc) {
   const std::size_t ns = std::max<std::size_t>(1, packing.species_names.size());
   std::vector<char> inside(packing.size());
-  for (std::size_t i = 0; i < packing.size(); ++i) inside[i] = sensor.contains(packing.x[i]) ? 1 : 0;
+  for (std::size_t i = 0; i < packing.size(); ++i)
+    inside[i] = sensor.contains(packing.x[i]) ? 1 : 0;
   Accumulator all;
   std::vector<Accumulator> pair(ns * ns);
   std::vector<std::size_t> per_species(ns, 0);

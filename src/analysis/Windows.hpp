@@ -24,10 +24,10 @@ struct WindowStats {
 };
 
 struct Windows {
-  double capillary_radius = 0.0;   ///< r_c of the model, m
+  double capillary_radius = 0.0;  ///< r_c of the model, m
   std::size_t species = 0;
-  WindowStats all;                 ///< every contact with an end in the sensor, once
-  std::vector<WindowStats> pair;   ///< [a * species + b]: windows of sensor a-particles to b
+  WindowStats all;                ///< every contact with an end in the sensor, once
+  std::vector<WindowStats> pair;  ///< [a * species + b]: windows of sensor a-particles to b
   const WindowStats& of(std::size_t a, std::size_t b) const { return pair[a * species + b]; }
 };
 

@@ -57,11 +57,13 @@ Container parse_container(const std::string& text) {
     values.push_back(v);
   }
   if (shape == "cylinder") {
-    if (values.size() != 2) return fail("a cylinder takes 2 lengths, got " + std::to_string(values.size()));
+    if (values.size() != 2)
+      return fail("a cylinder takes 2 lengths, got " + std::to_string(values.size()));
     return Container::cylinder(values[0], values[1]);
   }
   if (shape == "box") {
-    if (values.size() != 3) return fail("a box takes 3 lengths, got " + std::to_string(values.size()));
+    if (values.size() != 3)
+      return fail("a box takes 3 lengths, got " + std::to_string(values.size()));
     return Container::box(Vec3(values[0], values[1], values[2]));
   }
   return fail("unknown shape '" + shape + "'");
@@ -69,8 +71,9 @@ Container parse_container(const std::string& text) {
 
 int analyze(const AnalyzeArgs& args) {
   if (args.scene.empty() && args.container.empty()) {
-    throw InputError("beadpack analyze " + args.packing +
-                     ": give the vessel with --scene SCENE.toml or --container cylinder:D,H | box:LX,LY,LZ");
+    throw InputError(
+        "beadpack analyze " + args.packing +
+        ": give the vessel with --scene SCENE.toml or --container cylinder:D,H | box:LX,LY,LZ");
   }
   std::optional<Scene> scene;
   std::vector<std::string> type_names;
@@ -85,7 +88,8 @@ int analyze(const AnalyzeArgs& args) {
   AnalysisSettings settings = scene ? scene->analysis : AnalysisSettings{};
   if (args.gap_option->count() > 0) {
     if (!std::isfinite(args.gap) || args.gap < 0.0) {
-      throw InputError("--gap " + format_value(args.gap) + ": the contact gap must be a length >= 0 (metres)");
+      throw InputError("--gap " + format_value(args.gap) +
+                       ": the contact gap must be a length >= 0 (metres)");
     }
     settings.gap = args.gap;
   }
@@ -101,12 +105,15 @@ int analyze(const AnalyzeArgs& args) {
     return 0;
   }
   write_file_atomic(args.out, text);
-  auto value = [&](const nlohmann::json& j) { return j.is_number() ? format_value(j.get<double>()) : std::string("-"); };
+  auto value = [&](const nlohmann::json& j) {
+    return j.is_number() ? format_value(j.get<double>()) : std::string("-");
+  };
   std::cout << args.packing << ": " << packing.size() << " particles; phi global "
             << value(report["packing_fraction"]["global"]) << ", sensor "
             << value(report["packing_fraction"]["sensor"]) << "; mean CN "
-            << value(report["coordination"]["all"]["mean"]) << " (gap " << format_value(settings.contact_gap())
-            << " m), exact " << value(report["coordination_exact"]["all"]["mean"]) << "\n"
+            << value(report["coordination"]["all"]["mean"]) << " (gap "
+            << format_value(settings.contact_gap()) << " m), exact "
+            << value(report["coordination_exact"]["all"]["mean"]) << "\n"
             << "report: " << args.out << "\n";
   return 0;
 }
@@ -118,12 +125,11 @@ void add_analyze_command(CLI::App& cli, Action& chosen) {
   cmd->add_option("PACKING", args->packing, "packing.csv or a LAMMPS/LIGGGHTS dump")->required();
   cmd->add_option("--scene", args->scene, "Scene file giving the container and analysis settings");
   cmd->add_option("--container", args->container, "cylinder:D,H or box:LX,LY,LZ (metres)");
-  args->gap_option = cmd->add_option("--gap", args->gap, "Contact gap, metres (overrides the scene)");
+  args->gap_option =
+      cmd->add_option("--gap", args->gap, "Contact gap, metres (overrides the scene)");
   cmd->add_option("--seed", args->seed, "Seed of the parking-number trials (default 1)");
   cmd->add_option("--out", args->out, "Write report.json here (default: print it)");
-  cmd->callback([&chosen, args] {
-    chosen = [args]() -> int { return analyze(*args); };
-  });
+  cmd->callback([&chosen, args] { chosen = [args]() -> int { return analyze(*args); }; });
 }
 
 }  // namespace beadpack::app

@@ -9,12 +9,12 @@
 // jittered FCC lattice in a cylinder about as tall as wide; L neighbours sit within a few
 // micrometres of touching, so most pairs are contacts at the 30 µm gap, as in a real bed.
 #include <chrono>
-#include <ctime>
 #include <cmath>
+#include <ctime>
 #include <iomanip>
 #include <iostream>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -67,7 +67,9 @@ Packing bench_packing(std::size_t target) {
 struct Clock {
   std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
   std::clock_t cpu = std::clock();
-  double wall_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count(); }
+  double wall_s() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
+  }
   double cpu_s() const { return static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC; }
 };
 
@@ -82,15 +84,17 @@ int bench_analysis(const BenchOptions& options) {
   nlohmann::json figures;
   figures["particles"] = packing.size();
   std::cout << "analysis of a " << packing.size() << "-sphere binary bed (jittered FCC in a "
-            << std::setprecision(3) << packing.container.diameter * 1e3 << " mm cylinder), 1 thread\n";
+            << std::setprecision(3) << packing.container.diameter * 1e3
+            << " mm cylinder), 1 thread\n";
   std::cout << std::left << std::setw(34) << "step" << std::right << std::setw(10) << "wall s"
-            << std::setw(10) << "cpu s" << "\n";
+            << std::setw(10) << "cpu s"
+            << "\n";
   double total = 0.0;
   auto row = [&](const std::string& name, const Clock& c) {
     const double wall = c.wall_s();
     const double cpu = c.cpu_s();
-    std::cout << std::left << std::setw(34) << name << std::right << std::fixed << std::setprecision(3)
-              << std::setw(10) << wall << std::setw(10) << cpu << "\n";
+    std::cout << std::left << std::setw(34) << name << std::right << std::fixed
+              << std::setprecision(3) << std::setw(10) << wall << std::setw(10) << cpu << "\n";
     figures["wall_s"][name] = wall;
     figures["cpu_s"][name] = cpu;
     return wall;
@@ -100,9 +104,9 @@ int bench_analysis(const BenchOptions& options) {
   const PackingFractions f = compute_packing_fractions(packing, settings.sensor_inset);
   row("fractions (exact sensor volume)", clock);
   clock = Clock{};
-  const PlanarProfile profile = planar_profile(packing, container_region(packing.container, f.fill_height),
-                                               f.fill_height, 0.5 * packing.min_radius(),
-                                               f.sensor_region.lower.z(), f.sensor_region.upper.z());
+  const PlanarProfile profile = planar_profile(
+      packing, container_region(packing.container, f.fill_height), f.fill_height,
+      0.5 * packing.min_radius(), f.sensor_region.lower.z(), f.sensor_region.upper.z());
   row("planar profile", clock);
   clock = Clock{};
   const Contacts contacts = find_contacts(packing, *settings.gap);
@@ -117,11 +121,12 @@ int bench_analysis(const BenchOptions& options) {
   const nlohmann::json report = analysis_report(packing, settings, 1);
   row("full analysis + report.json", clock);
 
-  std::cout << std::defaultfloat << std::setprecision(6) << "phi sensor " << f.sensor << ", contacts "
-            << contacts.size() << ", mean CN " << result.coordination.all.mean << ", clusters "
-            << net.components << ", profile planes " << profile.z.size() << "\n";
+  std::cout << std::defaultfloat << std::setprecision(6) << "phi sensor " << f.sensor
+            << ", contacts " << contacts.size() << ", mean CN " << result.coordination.all.mean
+            << ", clusters " << net.components << ", profile planes " << profile.z.size() << "\n";
   const bool pass = total < 10.0;
-  if (!options.quick) std::cout << "target: full analysis < 10 s: " << (pass ? "met" : "NOT met") << "\n";
+  if (!options.quick)
+    std::cout << "target: full analysis < 10 s: " << (pass ? "met" : "NOT met") << "\n";
   figures["full_analysis_s"] = total;
   figures["target_s"] = 10.0;
   if (!options.out.empty()) write_file_atomic(options.out, figures.dump(2) + "\n");

@@ -135,8 +135,7 @@ double disc_disc_area(double s, double big_r, double distance) {
          big_r * big_r * (beta - std::sin(beta) * std::cos(beta));
 }
 
-double disc_rect_area(double cx, double cy, double s, double x0, double x1, double y0,
-                      double y1) {
+double disc_rect_area(double cx, double cy, double s, double x0, double x1, double y0, double y1) {
   if (s <= 0.0 || x1 <= x0 || y1 <= y0) return 0.0;
   const double ax0 = x0 - cx;
   const double ax1 = x1 - cx;
@@ -186,7 +185,8 @@ double sphere_box_volume(const Vec3& c, double r, const Vec3& lo, const Vec3& hi
     }
   }
   if (crossed == 0) return 4.0 / 3.0 * pi * r * r * r;
-  if (crossed == 1) return sphere_slab_volume(c[axis_crossed], r, lo[axis_crossed], hi[axis_crossed]);
+  if (crossed == 1)
+    return sphere_slab_volume(c[axis_crossed], r, lo[axis_crossed], hi[axis_crossed]);
   // Two or three faces: integrate along z over disc ∩ rectangle slices, split where a slice
   // touches a side line or passes a corner.
   std::vector<double> breaks;
@@ -207,8 +207,8 @@ double sphere_box_volume(const Vec3& c, double r, const Vec3& lo, const Vec3& hi
   return integrate_pieces(
       [&](double z) {
         const double t = z - c.z();
-        return disc_rect_area(c.x(), c.y(), std::sqrt(std::max(0.0, r2 - t * t)), lo.x(),
-                              hi.x(), lo.y(), hi.y());
+        return disc_rect_area(c.x(), c.y(), std::sqrt(std::max(0.0, r2 - t * t)), lo.x(), hi.x(),
+                              lo.y(), hi.y());
       },
       z_lo, z_hi, breaks);
 }

@@ -27,8 +27,7 @@ double disc_disc_area(double s, double big_r, double distance);
 
 /// Area of the disc of centre (cx, cy) and radius `s` inside the rectangle [x0, x1] × [y0, y1]
 /// (m; bounds may be ±`unbounded`), m².
-double disc_rect_area(double cx, double cy, double s, double x0, double x1, double y0,
-                      double y1);
+double disc_rect_area(double cx, double cy, double s, double x0, double x1, double y0, double y1);
 
 /// Volume of a sphere of radius `r` with centre height `zc` between the planes z0 ≤ z ≤ z1
 /// (m; bounds may be ±`unbounded`), m³. Closed form (spherical caps).

@@ -28,8 +28,10 @@ json coordination_json(const Coordination& c, const std::vector<std::string>& na
 }
 
 json window_json(const WindowStats& w) {
-  return {{"fraction", number(w.fraction)},       {"count", w.count},
-          {"radius_mean", number(w.radius_mean)}, {"radius_min", number(w.radius_min)},
+  return {{"fraction", number(w.fraction)},
+          {"count", w.count},
+          {"radius_mean", number(w.radius_mean)},
+          {"radius_min", number(w.radius_min)},
           {"radius_max", number(w.radius_max)}};
 }
 
@@ -40,12 +42,10 @@ json network_json(const NetworkStats& n) {
     sizes.push_back(size);
     counts.push_back(clusters);
   }
-  return {{"nodes", n.nodes},
-          {"edges", n.edges},
-          {"components", n.components},
-          {"largest_fraction", number(n.largest_fraction)},
-          {"spans", n.spans},
-          {"size_distribution", {{"size", sizes}, {"clusters", counts}}}};
+  return {
+      {"nodes", n.nodes},           {"edges", n.edges},
+      {"components", n.components}, {"largest_fraction", number(n.largest_fraction)},
+      {"spans", n.spans},           {"size_distribution", {{"size", sizes}, {"clusters", counts}}}};
 }
 
 json region_json(const Region& g) {

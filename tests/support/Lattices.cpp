@@ -51,7 +51,8 @@ Packing periodic_lattice(Lattice lattice, std::array<int, 3> cells, double d) {
   p.container = Container::box(a * Vec3(cells[0], cells[1], cells[2]), {true, true, true});
   p.species_names = {"L"};
   // Shifted by a quarter cell so that no centre sits on the periodic boundary.
-  for (const Vec3& x : lattice_points(lattice, cells, a, Vec3::Constant(0.25 * a))) p.add(x, 0.5 * d, 0);
+  for (const Vec3& x : lattice_points(lattice, cells, a, Vec3::Constant(0.25 * a)))
+    p.add(x, 0.5 * d, 0);
   return p;
 }
 
@@ -73,9 +74,11 @@ Packing periodic_sc_with_centres(std::array<int, 3> cells, double big_d) {
   p.container = Container::box(a * Vec3(cells[0], cells[1], cells[2]), {true, true, true});
   p.species_names = {"L", "S"};
   const Vec3 shift = Vec3::Constant(0.25 * a);
-  for (const Vec3& x : lattice_points(Lattice::SimpleCubic, cells, a, shift)) p.add(x, 0.5 * big_d, 0);
+  for (const Vec3& x : lattice_points(Lattice::SimpleCubic, cells, a, shift))
+    p.add(x, 0.5 * big_d, 0);
   const double small_d = (std::sqrt(3.0) - 1.0) * big_d;
-  for (const Vec3& x : lattice_points(Lattice::SimpleCubic, cells, a, shift + Vec3::Constant(0.5 * a)))
+  for (const Vec3& x :
+       lattice_points(Lattice::SimpleCubic, cells, a, shift + Vec3::Constant(0.5 * a)))
     p.add(x, 0.5 * small_d, 1);
   return p;
 }

@@ -43,7 +43,8 @@ TEST_CASE("contacts at a gap equal the brute-force pairs, closed and periodic", 
     for (std::size_t k = 0; k < c.size(); ++k) {
       REQUIRE(c.i[k] < c.j[k]);
       got.insert({c.i[k], c.j[k]});
-      REQUIRE((c.exact[k] == 1) == (c.separation[k] <= exact_contact_rel * (p.r[c.i[k]] + p.r[c.j[k]])));
+      REQUIRE((c.exact[k] == 1) ==
+              (c.separation[k] <= exact_contact_rel * (p.r[c.i[k]] + p.r[c.j[k]])));
     }
     INFO("periodic " << periodic);
     REQUIRE(got == expect);

@@ -23,9 +23,9 @@ TEST_CASE("fill height: mean top of the top layer", "[analysis]") {
   Packing p;
   p.container = Container::cylinder(0.02, 0.1);
   p.species_names = {"L"};
-  p.add(Vec3(0, 0, 0.001), 0.001, 0);       // top 0.002: more than a diameter below
-  p.add(Vec3(0.004, 0, 0.010), 0.001, 0);   // top 0.011
-  p.add(Vec3(-0.004, 0, 0.0095), 0.001, 0); // top 0.0105
+  p.add(Vec3(0, 0, 0.001), 0.001, 0);        // top 0.002: more than a diameter below
+  p.add(Vec3(0.004, 0, 0.010), 0.001, 0);    // top 0.011
+  p.add(Vec3(-0.004, 0, 0.0095), 0.001, 0);  // top 0.0105
   REQUIRE_THAT(fill_height(p), WithinRel(0.01075, tol::round_off));
   // The global fraction is solid over the cylinder up to that height.
   const auto f = compute_packing_fractions(p, {0.5, 0.5, 0.5});
@@ -55,7 +55,8 @@ TEST_CASE("planar profile of simple cubic is exact in every plane", "[analysis]"
   // Periodic SC of diameter d: a plane at height t from a layer's centres cuts one disc of
   // radius √(r² − t²) per cell of area d², so φ(t) = π (r² − t²)/d².
   const double d = 2e-3, r = 1e-3;
-  const Packing p = test::lattices::periodic_lattice(test::lattices::Lattice::SimpleCubic, {4, 4, 4}, d);
+  const Packing p =
+      test::lattices::periodic_lattice(test::lattices::Lattice::SimpleCubic, {4, 4, 4}, d);
   const Region section = container_region(p.container, p.container.size.z());
   const PlanarProfile prof = planar_profile(p, section, 4 * d, d / 7.0, 0.0, 4 * d);
   REQUIRE(prof.z.size() == 28);
@@ -80,7 +81,8 @@ TEST_CASE("planar and radial profiles in a cylinder", "[analysis]") {
   const Region section = container_region(p.container, 0.1);
   const PlanarProfile prof = planar_profile(p, section, 0.021, 0.001, 0.0, 0.021);
   REQUIRE_THAT(prof.z[10], WithinRel(0.0105, tol::round_off));
-  REQUIRE_THAT(prof.phi[10], WithinRel(disc_disc_area(r, 0.01, 0.01 - 0.5 * r) / (pi * 1e-4), tol::round_off));
+  REQUIRE_THAT(prof.phi[10],
+               WithinRel(disc_disc_area(r, 0.01, 0.01 - 0.5 * r) / (pi * 1e-4), tol::round_off));
   // Radial shells: their solid, summed, is the mean solid area of the planes used.
   const RadialProfile rad = radial_profile(p, 0.01, 0.5e-3, 0.0, 0.021, 0.5e-3);
   double solid = 0.0;

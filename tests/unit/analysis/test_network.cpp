@@ -23,11 +23,14 @@ TEST_CASE("components of a small graph", "[analysis]") {
   const std::vector<std::uint32_t> ring_from{0, 1, 2};
   const std::vector<std::uint32_t> ring_to{1, 2, 0};
   const ComponentLabels ring = connected_components(3, ring_from, ring_to);
-  REQUIRE(wrapping_components(3, ring_from, ring_to, std::vector<std::int32_t>{0, 0, 1}, ring)[0] == 1);
-  REQUIRE(wrapping_components(3, ring_from, ring_to, std::vector<std::int32_t>{1, 0, -1}, ring)[0] == 0);
+  REQUIRE(wrapping_components(3, ring_from, ring_to, std::vector<std::int32_t>{0, 0, 1}, ring)[0] ==
+          1);
+  REQUIRE(wrapping_components(3, ring_from, ring_to, std::vector<std::int32_t>{1, 0, -1},
+                              ring)[0] == 0);
 }
 
-TEST_CASE("a column of spheres spans; the species network sees its own contacts only", "[analysis]") {
+TEST_CASE("a column of spheres spans; the species network sees its own contacts only",
+          "[analysis]") {
   Packing p;
   p.container = Container::box(Vec3(0.01, 0.01, 0.02));
   p.species_names = {"L", "S"};

@@ -27,7 +27,8 @@ TEST_CASE("report.json holds every key of DESIGN.md", "[analysis][io]") {
   for (const std::string pair : {"all", "L-L", "L-S", "S-L", "S-S"}) {
     INFO(pair);
     for (const char* table : {"coordination", "coordination_exact"})
-      for (const char* key : {"mean", "sd", "n", "histogram"}) REQUIRE(r[table][pair].contains(key));
+      for (const char* key : {"mean", "sd", "n", "histogram"})
+        REQUIRE(r[table][pair].contains(key));
     for (const char* key : {"fraction", "radius_mean", "radius_min", "radius_max"})
       REQUIRE(r["windows"][pair].contains(key));
   }

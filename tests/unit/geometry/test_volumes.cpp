@@ -121,12 +121,12 @@ TEST_CASE("sphere ∩ cylinder: coaxial closed form and numeric integration", "[
     double big_r, z0, z1;
   };
   const Case cases[] = {
-      {Vec3(9.5, 0.0, 0.0), 10.0, -unbounded, unbounded},   // near the wall of a wide vessel
-      {Vec3(6.0, 8.0, 0.3), 10.2, -unbounded, unbounded},   // the wall cuts past the centre
-      {Vec3(0.3, 0.2, 0.0), 0.5, -unbounded, unbounded},    // cylinder thinner than the sphere
-      {Vec3(0.7, -0.4, 1.0), 1.2, 0.6, 1.8},                // wall, base and top all cut
-      {Vec3(2.5, 0.0, 0.0), 2.0, -0.2, 0.1},                // thin slab across the tangency
-      {Vec3(1.0, 0.0, 0.0), 2.0, -unbounded, unbounded},    // internally tangent (d + r = R)
+      {Vec3(9.5, 0.0, 0.0), 10.0, -unbounded, unbounded},  // near the wall of a wide vessel
+      {Vec3(6.0, 8.0, 0.3), 10.2, -unbounded, unbounded},  // the wall cuts past the centre
+      {Vec3(0.3, 0.2, 0.0), 0.5, -unbounded, unbounded},   // cylinder thinner than the sphere
+      {Vec3(0.7, -0.4, 1.0), 1.2, 0.6, 1.8},               // wall, base and top all cut
+      {Vec3(2.5, 0.0, 0.0), 2.0, -0.2, 0.1},               // thin slab across the tangency
+      {Vec3(1.0, 0.0, 0.0), 2.0, -unbounded, unbounded},   // internally tangent (d + r = R)
   };
   for (const auto& k : cases) {
     const double expect = cylinder_by_x_slices(k.c, r, k.big_r, k.z0, k.z1);
@@ -148,9 +148,11 @@ TEST_CASE("sphere ∩ box: faces, edges, corners", "[geometry]") {
   const Vec3 centres[] = {Vec3(0.3, 9.6, 0.5), Vec3(-0.4, 0.2, 5.0), Vec3(9.9, 9.2, 9.5)};
   for (const auto& c : centres) {
     INFO("centre " << c.transpose());
-    REQUIRE_THAT(sphere_box_volume(c, r, lo, hi), WithinRel(box_by_x_slices(c, r, lo, hi), simpson_rel));
+    REQUIRE_THAT(sphere_box_volume(c, r, lo, hi),
+                 WithinRel(box_by_x_slices(c, r, lo, hi), simpson_rel));
   }
   // Open sides (periodic axes) behave as no face at all.
   const Vec3 open_lo(-unbounded, 0, -unbounded), open_hi(unbounded, 10, unbounded);
-  REQUIRE_THAT(sphere_box_volume(Vec3(0, 0, 0), r, open_lo, open_hi), WithinRel(v / 2, tol::round_off));
+  REQUIRE_THAT(sphere_box_volume(Vec3(0, 0, 0), r, open_lo, open_hi),
+               WithinRel(v / 2, tol::round_off));
 }

@@ -68,7 +68,8 @@ TEST_CASE("FCC: CN 12 inside, sensor fraction pi/sqrt(18)", "[analysis][validati
   }
 }
 
-TEST_CASE("BCC: CN 8 at contact, 14 once the gap passes (2/sqrt(3) - 1) d", "[analysis][validation]") {
+TEST_CASE("BCC: CN 8 at contact, 14 once the gap passes (2/sqrt(3) - 1) d",
+          "[analysis][validation]") {
   const Packing p = periodic_lattice(Lattice::BodyCentred, {4, 4, 4}, d);
   const double second = (2.0 / std::sqrt(3.0) - 1.0) * d;
   require_all(coordination_at(p, 0.0), 8);
@@ -94,7 +95,8 @@ TEST_CASE("simple cubic: CN 6, fraction pi/6", "[analysis][validation]") {
   }
 }
 
-TEST_CASE("SC of L with an S at each cube centre: N_LL 6, N_LS 8, N_SL 8, N_SS 0", "[analysis][validation]") {
+TEST_CASE("SC of L with an S at each cube centre: N_LL 6, N_LS 8, N_SL 8, N_SS 0",
+          "[analysis][validation]") {
   const Packing p = periodic_sc_with_centres({4, 4, 4}, d);
   const Contacts contacts = find_contacts(p, 0.0);
   const Region sensor = compute_packing_fractions(p, {}).sensor_region;
@@ -124,7 +126,8 @@ TEST_CASE("two SC blocks separated by a gap: 2 components, no span", "[analysis]
   auto stacked = [](double lift) {
     Packing lower = lattice_block(Lattice::SimpleCubic, {6, 6, 6}, d);
     Packing p = lower;
-    for (std::size_t i = 0; i < lower.size(); ++i) p.add(lower.x[i] + Vec3(0, 0, 6 * d + lift), 0.5 * d, 0);
+    for (std::size_t i = 0; i < lower.size(); ++i)
+      p.add(lower.x[i] + Vec3(0, 0, 6 * d + lift), 0.5 * d, 0);
     p.container = Container::box(Vec3(6 * d, 6 * d, 12 * d + lift));
     return p;
   };
@@ -143,7 +146,8 @@ TEST_CASE("two SC blocks separated by a gap: 2 components, no span", "[analysis]
   }
 }
 
-TEST_CASE("periodic z: a network spans when it wraps onto its own image", "[analysis][validation]") {
+TEST_CASE("periodic z: a network spans when it wraps onto its own image",
+          "[analysis][validation]") {
   Packing full = periodic_lattice(Lattice::SimpleCubic, {4, 4, 5}, d);
   const Region sensor = compute_packing_fractions(full, {}).sensor_region;
   REQUIRE(compute_network(full, find_contacts(full, 0.0), std::nullopt, sensor).spans);

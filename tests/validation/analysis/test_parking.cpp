@@ -29,7 +29,8 @@ TEST_CASE("Fejes Toth bound: 13 for equal spheres, 56 at size ratio 3", "[analys
   }
 }
 
-TEST_CASE("random parking number at size ratio 3 is about 34 (paper: 35)", "[analysis][validation]") {
+TEST_CASE("random parking number at size ratio 3 is about 34 (paper: 35)",
+          "[analysis][validation]") {
   const ParkingNumber p = random_parking_number(3.0, 40, 2026);
   // 40 saturated trials: the mean has a standard error of ≈ 0.2; the jamming coverage of
   // random caps (≈ 0.55 of the sphere for caps this small) gives ≈ 34.
