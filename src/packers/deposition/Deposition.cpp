@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -117,6 +118,7 @@ bool is_supported(const Vec3& p, double r, const DropResult& rest, const Deposit
 
 RunResult run_deposition(const Scene& scene, std::uint64_t seed, Progress& progress) {
   const auto t_start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   const std::size_t count = planned_count(scene);
   const Population pop = draw_population(scene, seed, count);
   double d_min = pop.diameter.empty() ? scene.smallest_diameter() : pop.diameter[0];
@@ -176,6 +178,8 @@ RunResult run_deposition(const Scene& scene, std::uint64_t seed, Progress& progr
   }
   const double place_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  // CPU seconds too: on a shared machine the wall rate says more about the neighbours.
+  const double place_cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
 
   std::int64_t unstable = 0;
   for (std::size_t i = 0; i < packing.size(); ++i) {
@@ -191,6 +195,7 @@ RunResult run_deposition(const Scene& scene, std::uint64_t seed, Progress& progr
   const auto n = static_cast<double>(packing.size());
   info.set("spheres", static_cast<std::int64_t>(packing.size()));
   info.set("spheres_per_s", place_s > 0.0 ? n / place_s : 0.0);
+  info.set("spheres_per_cpu_s", place_cpu_s > 0.0 ? n / place_cpu_s : 0.0);
   info.set("unstable_count", unstable);
   info.set("mean_supports", n > 0 ? static_cast<double>(supports_total) / n : 0.0);
   info.set("packing_fraction_kind", std::string(sensor.global ? "global" : "sensor"));

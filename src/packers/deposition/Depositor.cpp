@@ -37,6 +37,8 @@ constexpr double contact_tol_rel = 1e-10;
 constexpr double eps = 1e-10;
 // Path-parameter (angle) below which a root of an object touching at the start is that touch.
 constexpr double start_tol = 1e-9;
+// Radius of the ball searched per piece of a rolling path, relative to the moving radius.
+constexpr double piece_ball_rel = 0.5;
 
 double wrap_two_pi(double s) {
   s = std::fmod(s, 2.0 * pi);
@@ -199,7 +201,16 @@ void Depositor::gather(const Vec3& centre, double reach, double radius) {
   const Domain& d = m_grid.domain();
   const double tol = contact_tol_rel * radius;
   m_grid.for_each_candidate(centre, reach + radius, 0.0, [&](std::uint32_t j) {
-    const Vec3 c = centre + d.minimum_image(m_x[j] - centre);
+    // Minimum image without a libm call (std::round is one): stored centres lie in the
+    // primary cell and the query centre within a few diameters of it.
+    Vec3 sep = m_x[j] - centre;
+    for (int a = 0; a < 2; ++a) {
+      if (!d.periodic[static_cast<std::size_t>(a)]) continue;
+      const double l = d.upper[a] - d.lower[a];
+      while (sep[a] > 0.5 * l) sep[a] -= l;
+      while (sep[a] < -0.5 * l) sep[a] += l;
+    }
+    const Vec3 c = centre + sep;
     const double R = radius + m_r[j];
     const double limit = reach + R + tol;
     if ((c - centre).squaredNorm() >= limit * limit) return;
@@ -227,7 +238,7 @@ void Depositor::fall(Vec3& p, double radius) {
   // The column below p is searched in slabs of a few diameters, each through one grid query;
   // a contact found in a slab is the first one, as every sphere that could be met higher up
   // lies within the slab's query.
-  const double slab = 4.0 * m_r_max;
+  const double slab = 2.0 * m_r_max;
   const double tol = contact_tol_rel * radius;
   double z_hi = p.z();
   for (;;) {
@@ -283,7 +294,7 @@ Depositor::Path Depositor::make_path(const Motion& motion, const Vec3& p) const 
     circle.centre = a.c;
     circle.radius = a.R;
     const Vec3 d = p - a.c;
-    const double h = std::hypot(d.x(), d.y());
+    const double h = std::sqrt(d.x() * d.x() + d.y() * d.y());
     // Exactly over the top every direction is downhill: +x, so that a drop is reproducible.
     circle.e1 = h > 1e-14 * a.R ? Vec3(d.x() / h, d.y() / h, 0.0) : Vec3::UnitX();
     circle.e2 = Vec3::UnitZ();
@@ -426,14 +437,14 @@ Depositor::Motion Depositor::choose(const Vec3& p) const {
   return {};
 }
 
-double Depositor::first_event(const Path& path, const Motion& motion, double radius) const {
+double Depositor::first_event(const Path& path, const Motion& motion, double radius, double s_hi) const {
   const Object& a = m_contacts[static_cast<std::size_t>(motion.a)];
   const Object* b = motion.b >= 0 ? &m_contacts[static_cast<std::size_t>(motion.b)] : nullptr;
   const auto active = [&](const Object& o) { return o.tag == a.tag || (b && o.tag == b->tag); };
   const auto touching = [&](const Object& o) {
     return std::any_of(m_contacts.begin(), m_contacts.end(), [&](const Object& c) { return c.tag == o.tag; });
   };
-  double best = path.s_end;
+  double best = s_hi;
 
   if (path.kind == Path::Kind::CylinderGroove) {
     for (const auto* list : {&m_candidates, &m_walls}) {
@@ -473,8 +484,8 @@ double Depositor::first_event(const Path& path, const Motion& motion, double rad
       }
     } else {
       // The cylinder wall: only when the segment reaches out to it.
-      const Vec3& bc = path.ball_centre;
-      if (std::hypot(bc.x(), bc.y()) + path.ball_radius < o.R - contact_tol_rel * radius) continue;
+      const Vec3& bc = path.circle.centre;
+      if (std::hypot(bc.x(), bc.y()) + path.circle.radius < o.R - contact_tol_rel * radius) continue;
       std::array<double, 4> roots{};
       const int k = circle_meets_cylinder(circle, o.R, roots);
       for (int i = 0; i < k; ++i) {
@@ -591,9 +602,23 @@ DropResult Depositor::drop(double x, double y, double radius) {
       return result;
     }
     // New contacts are looked for among the spheres near the segment (the supports are among
-    // them: the whole segment lies on their centre surfaces, inside the ball).
-    gather(path.ball_centre, path.ball_radius, radius);
-    const double s = first_event(path, motion, radius);
+    // them: the whole segment lies on their centre surfaces, inside the ball). Most segments
+    // end early at a new contact, so a circle is searched in pieces whose ball is a fraction
+    // of the moving radius: each grid query then visits few cells.
+    double s = path.s_end;
+    if (path.kind == Path::Kind::Circle) {
+      const double piece = 4.0 * std::asin(std::min(1.0, piece_ball_rel * radius / (2.0 * path.circle.radius)));
+      for (double s_lo = 0.0;;) {
+        const double s_hi = std::min(path.s_end, s_lo + piece);
+        gather(path.at(0.5 * (s_lo + s_hi)), 2.0 * path.circle.radius * std::sin(0.25 * (s_hi - s_lo)), radius);
+        s = first_event(path, motion, radius, s_hi);
+        if (s < s_hi || s_hi >= path.s_end) break;
+        s_lo = s_hi;
+      }
+    } else {
+      gather(path.ball_centre, path.ball_radius, radius);
+      s = first_event(path, motion, radius, path.s_end);
+    }
     p = path.at(s);
     contacts_at(p);
   }

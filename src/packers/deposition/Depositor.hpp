@@ -79,7 +79,7 @@ class Depositor {
         case Kind::Sphere: return (p - c).normalized();
         case Kind::Plane: return c;
         case Kind::Cylinder: {
-          const double h = std::hypot(p.x(), p.y());
+          const double h = std::sqrt(p.x() * p.x() + p.y() * p.y());
           return h > 0.0 ? Vec3(-p.x() / h, -p.y() / h, 0.0) : Vec3::UnitX();
         }
       }
@@ -89,7 +89,7 @@ class Depositor {
       switch (kind) {
         case Kind::Sphere: return (p - c).norm() - R;
         case Kind::Plane: return c.dot(p) - R;
-        case Kind::Cylinder: return R - std::hypot(p.x(), p.y());
+        case Kind::Cylinder: return R - std::sqrt(p.x() * p.x() + p.y() * p.y());
       }
       return std::numeric_limits<double>::infinity();
     }
@@ -103,7 +103,7 @@ class Depositor {
   void contacts_at(const Vec3& p);
   Motion choose(const Vec3& p) const;
   Path make_path(const Motion& motion, const Vec3& p) const;
-  double first_event(const Path& path, const Motion& motion, double radius) const;
+  double first_event(const Path& path, const Motion& motion, double radius, double s_hi) const;
   void polish(Vec3& p) const;
   double local_top(double x, double y, double reach) const;
   std::size_t column_of(int i, int j) const;
