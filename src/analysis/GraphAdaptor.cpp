@@ -1,12 +1,13 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
-// Boost.Graph (Siek, Lee & Lumsdaine, The Boost Graph Library, 2002): connected_components
-// (depth-first search) and breadth_first_visit for the periodic-image bookkeeping.
+// Boost.Graph (Siek, Lee & Lumsdaine, The Boost Graph Library, 2002): its disjoint sets
+// (Tarjan's union-find) for the components and breadth_first_visit for the periodic-image
+// bookkeeping.
 #include "analysis/GraphAdaptor.hpp"
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/breadth_first_search.hpp>
-#include <boost/graph/connected_components.hpp>
+#include <boost/pending/disjoint_sets.hpp>
 #include <boost/pending/queue.hpp>
 
 namespace beadpack {
@@ -56,11 +57,25 @@ class ImageVisitor : public boost::default_bfs_visitor {
 
 ComponentLabels connected_components(std::size_t nodes, std::span<const std::uint32_t> from,
                                      std::span<const std::uint32_t> to) {
-  const Graph g = make_graph(nodes, from, to);
+  // Boost's disjoint sets (union by rank, path compression): O(E α(N)) and no adjacency
+  // structure, which at 10^6 particles is several times faster than building an
+  // adjacency_list for boost::connected_components; the labels are the same partition.
+  std::vector<std::size_t> rank(nodes, 0);
+  std::vector<std::size_t> parent(nodes);
+  boost::disjoint_sets<std::size_t*, std::size_t*> sets(rank.data(), parent.data());
+  for (std::size_t v = 0; v < nodes; ++v) sets.make_set(v);
+  for (std::size_t k = 0; k < from.size(); ++k) sets.union_set(from[k], to[k]);
+  // Components numbered in order of their lowest node, so labels do not depend on the order
+  // of the edges.
   ComponentLabels out;
-  std::vector<int> label(nodes, 0);
-  out.count = nodes ? static_cast<std::size_t>(boost::connected_components(g, label.data())) : 0;
-  out.label.assign(label.begin(), label.end());
+  out.label.assign(nodes, 0);
+  constexpr std::uint32_t unset = ~std::uint32_t{0};
+  std::vector<std::uint32_t> label_of_root(nodes, unset);
+  for (std::size_t v = 0; v < nodes; ++v) {
+    const std::size_t root = sets.find_set(v);
+    if (label_of_root[root] == unset) label_of_root[root] = static_cast<std::uint32_t>(out.count++);
+    out.label[v] = label_of_root[root];
+  }
   return out;
 }
 
