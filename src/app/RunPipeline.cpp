@@ -1,0 +1,43 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+#include "app/RunPipeline.hpp"
+
+#include "core/Errors.hpp"
+#include "core/Invariants.hpp"
+#include "io/AtomicFile.hpp"
+#include "io/PackingFile.hpp"
+#include "io/Report.hpp"
+#include "io/RunJson.hpp"
+
+namespace beadpack::app {
+
+RunOutcome run_and_analyze(const Scene& scene, Method method, std::uint64_t seed,
+                           Progress& progress, const std::filesystem::path& out_dir,
+                           const RunOptions& options) {
+  RunOutcome outcome;
+  outcome.result = run_method(method, scene, seed, progress, options);
+  progress.finish();
+  const Packing& packing = outcome.result.packing;
+  // A packer that returns an invalid packing has failed, whatever it says of itself.
+  if (const auto problems = packing_problems(packing); !problems.empty()) {
+    throw RunError(std::string(method_name(method)) + " produced an invalid packing: " + problems.front());
+  }
+  outcome.run = run_json(outcome.result.info, scene, seed, packing.size());
+  outcome.report = analysis_report(packing, scene.analysis, seed);
+  outcome.report["method"] = std::string(method_name(method));
+  outcome.report["seed"] = seed;
+  outcome.report["revision"] = outcome.run["revision"];
+  outcome.report["scene_name"] = scene.name;
+  if (!out_dir.empty()) {
+    // Everything is computed before the first file is written, so a failed run leaves no
+    // output; each file is itself written atomically.
+    ensure_directory(out_dir);
+    write_packing_file(out_dir / "packing.csv", packing);
+    write_packing_file(out_dir / "packing.vtk", packing);
+    write_file_atomic(out_dir / "report.json", outcome.report.dump(2) + "\n");
+    write_file_atomic(out_dir / "run.json", outcome.run.dump(2) + "\n");
+  }
+  return outcome;
+}
+
+}  // namespace beadpack::app
