@@ -50,7 +50,8 @@ Metrics run_metrics(const nlohmann::json& report, const nlohmann::json* run, boo
   if (run && run->is_object()) {
     for (const auto& [key, value] : run->items()) {
       if (key == "seed" || key == "scene") continue;
-      if (!timing && (key == "wall_s" || ends_with(key, "_per_s"))) continue;
+      // Wall and CPU seconds and rates per second depend on the machine and its load.
+      if (!timing && (ends_with(key, "wall_s") || ends_with(key, "cpu_s") || ends_with(key, "_per_s"))) continue;
       flatten(value, "run." + key, out);
     }
   }
@@ -106,7 +107,7 @@ std::vector<BatchOutcome> run_batch(const std::vector<BatchJob>& jobs, unsigned 
         if (!skipped[job.group].exchange(true)) {
           skip_message[job.group] = e.what();
           if (!quiet) {
-            std::cerr << "skipping " << method_name(job.method) << ": " << e.what() << "\n";
+            std::cerr << "skipping " << method_name(job.method) << " [" << job.label << "]: " << e.what() << "\n";
           }
         }
         continue;

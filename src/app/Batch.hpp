@@ -25,8 +25,8 @@ using Metrics = std::map<std::string, double>;
 /// ("packing_fraction.sensor", "coordination.L-L.mean"), booleans as 0/1 ("network.L-L.spans"),
 /// and, when `run` is given, those of run.json under "run." ("run.wall_s", "run.steps").
 /// Arrays (profiles, histograms), strings and nulls are not metrics; neither are the seed
-/// and the resolved scene. With `timing` false the machine-dependent figures (wall_s and
-/// every "*_per_s" rate) are left out too, as regress wants.
+/// and the resolved scene. With `timing` false the machine-dependent figures of run.json
+/// (keys ending in wall_s, cpu_s or _per_s: times and rates) are left out too, as regress wants.
 Metrics run_metrics(const nlohmann::json& report, const nlohmann::json* run, bool timing = true);
 
 /// One run of a batch.

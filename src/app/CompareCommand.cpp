@@ -106,7 +106,9 @@ int compare_command(const CompareArgs& args) {
       why += "\n  " + mj["name"].get<std::string>() + ": " +
              (mj["skipped"].is_null() ? std::string("every run failed") : mj["skipped"].get<std::string>());
     }
-    throw InputError("compare " + args.scene + ": no method produced a run:" + why);
+    const std::string message = "compare " + args.scene + ": no method produced a run:" + why;
+    if (failed_runs > 0) throw RunError(message);
+    throw InputError(message);
   }
 
   const stats::Comparison c = stats::compare(samples, stats::default_reference(samples));

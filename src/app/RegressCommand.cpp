@@ -214,7 +214,7 @@ int regress_command(const RegressArgs& args) {
   std::cout << "regress: " << runs.count << " run(s), " << r.verdicts.size() << " metrics, " << r.tests
             << " tests, alpha " << stats::format_short(args.alpha) << " (Holm): ";
   if (r.failed()) {
-    std::cout << failures.size() << " significant change(s)" << (r.missing_groups.empty() ? "" : " and missing groups") << "\n";
+    std::cout << failures.size() << " significant change(s), " << r.missing_groups.size() << " missing group(s)\n";
     return 1;
   }
   std::cout << "no significant change\n";

@@ -75,8 +75,10 @@ int sweep_command(const SweepArgs& args) {
       const std::string name(method_name(methods[m]));
       for (std::size_t k = 0; k < seeds.size(); ++k) {
         const std::string folder = "point-" + std::to_string(p);
+        // A method skipped at one point (say the scene leaves no sensor) may run at others:
+        // the skip group is the (point, method) pair.
         jobs.push_back({&scenes[p], methods[m], seeds[k], out / folder / name / ("seed-" + std::to_string(k + 1)),
-                        m, folder + " " + name + " seed-" + std::to_string(k + 1)});
+                        p * methods.size() + m, folder + " " + name + " seed-" + std::to_string(k + 1)});
       }
     }
   }
@@ -126,7 +128,9 @@ int sweep_command(const SweepArgs& args) {
       why += "\n  " + std::string(method_name(methods[m])) + ": " +
              (cells[0][m].skipped.empty() ? std::string("every run failed") : cells[0][m].skipped);
     }
-    throw InputError(args.sweep + ": no run of the sweep finished:" + why);
+    const std::string message = args.sweep + ": no run of the sweep finished:" + why;
+    if (failed_runs > 0) throw RunError(message);
+    throw InputError(message);
   }
 
   nlohmann::json j;
