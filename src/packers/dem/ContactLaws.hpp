@@ -8,9 +8,9 @@
 //   Normal, Hertz:  F = K δ^{3/2} + η √(m* K) δ^{1/4} δ̇,  K = 4/3 Y* √R*   (Tsuji et al. 1992,
 //                   Powder Technol. 71:239, doi:10.1016/0032-5910(92)88030-L: damping ∝ δ^{1/4}
 //                   makes the restitution independent of the impact speed). η is found from e
-//                   by solving the dimensionless impact exactly (hertz_damping_for), so a binary
-//                   collision returns exactly e (LIGGGHTS' closed form η = −√5·β(e) is the
-//                   linear-spring mapping and returns a slightly different e).
+//                   by solving the dimensionless impact (hertz_damping_for), so a binary
+//                   collision returns e; LIGGGHTS' closed form η = −√5·β(e) (its
+//                   −2√(5/6) β √(S_n m*)) agrees with it to 1e-7 at e = 0.5.
 //   Normal, linear: F = k δ + 2ξ √(k m*) δ̇, ξ = −ln e / √(π² + ln² e): exactly e.
 //   Tangential:     spring with history s (Cundall & Strack 1979, doi:10.1680/geot.1979.29.1.47),
 //                   Mindlin stiffness k_t = 8 G* √(R* δ) (Hertz) or 2/7 k (linear), damping with

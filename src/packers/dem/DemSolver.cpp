@@ -77,6 +77,7 @@ struct Kernel {
       Vec3* pf = s.m_pair_force.data();
       Vec3* pc = s.m_pair_cross.data();
       Vec3* pr = s.m_pair_roll.data();
+      std::uint8_t* touching = s.m_pair_touching.data();
 
       // 1. Pair forces, each pair once, into its own list slot.
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold)
@@ -91,14 +92,13 @@ struct Kernel {
           const double rsum = ri + r[j];
           const double dist2 = d.squaredNorm();
           if (dist2 >= rsum * rsum) {
-            pf[p].setZero();
             if constexpr (Tangential) {
-              pc[p].setZero();
-              shear[p].setZero();  // the contact has ended: its spring is gone
+              if (touching[p]) shear[p].setZero();  // the contact has ended: its spring is gone
             }
-            if constexpr (Rolling) pr[p].setZero();
+            touching[p] = 0;
             continue;
           }
+          touching[p] = 1;
           const double dist = std::sqrt(dist2);
           const Vec3 nrm = d / dist;
           const Vec3 v_rel = v[i] - v[j] + (ri * w[i] + r[j] * w[j]).cross(nrm);
@@ -136,13 +136,17 @@ struct Kernel {
         Vec3 f = Vec3::Zero();
         Vec3 cross_sum = Vec3::Zero();
         Vec3 torque = Vec3::Zero();
+        // Entries not touching hold stale values: skipped (the sum in list order stays the
+        // same whatever the skin, as the rebuild test checks).
         for (std::uint32_t p = off[i]; p < off[i + 1]; ++p) {
+          if (!touching[p]) continue;
           f += pf[p];
           if constexpr (Tangential) cross_sum += pc[p];
           if constexpr (Rolling) torque += pr[p];
         }
         for (std::uint32_t k = roff[i]; k < roff[i + 1]; ++k) {
           const std::uint32_t p = rent[k];
+          if (!touching[p]) continue;
           f -= pf[p];
           if constexpr (Tangential) cross_sum += pc[p];
           if constexpr (Rolling) torque -= pr[p];
@@ -318,6 +322,11 @@ void DemSolver::rebuild() {
     m_old_list.neighbors.clear();
   }
   m_pair_force.resize(entries);
+  // Whether each entry touched at the last step: a handed-over spring means it did.
+  m_pair_touching.resize(entries);
+  for (std::size_t p = 0; p < entries; ++p) {
+    m_pair_touching[p] = H.pair_shear[p].squaredNorm() > 0.0 ? 1 : 0;
+  }
   m_pair_cross.resize(entries, Vec3::Zero());
   m_pair_roll.resize(entries, Vec3::Zero());
   H.x_at_build = P.x;

@@ -95,6 +95,7 @@ class DemSolver {
   std::vector<Vec3> m_pair_force;
   std::vector<Vec3> m_pair_cross;
   std::vector<Vec3> m_pair_roll;
+  std::vector<std::uint8_t> m_pair_touching;
   std::vector<std::uint32_t> m_rev_offsets;
   std::vector<std::uint32_t> m_rev_entries;
   NeighborList m_old_list;
