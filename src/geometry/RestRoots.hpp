@@ -15,8 +15,11 @@ namespace beadpack {
 /// A sign change of f on [lo, hi] (f(lo) = f_lo), bisected down to round-off of the parameter.
 template <class F>
 double bisect_sign_change(F&& f, double lo, double hi, double f_lo) {
-  for (int it = 0; it < 200 && hi - lo > 1e-15 * (1.0 + std::abs(lo)); ++it) {
+  // Down to the last representable parameter: along a path that turns vertical the gap
+  // changes much faster than the parameter, so a relative tolerance would not do.
+  for (int it = 0; it < 1100; ++it) {
     const double mid = 0.5 * (lo + hi);
+    if (mid <= lo || mid >= hi) break;
     const double fm = f(mid);
     if ((fm > 0.0) == (f_lo > 0.0)) {
       lo = mid;

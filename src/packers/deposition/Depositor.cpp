@@ -437,7 +437,8 @@ Depositor::Motion Depositor::choose(const Vec3& p) const {
   return {};
 }
 
-double Depositor::first_event(const Path& path, const Motion& motion, double radius, double s_hi) const {
+double Depositor::first_event(const Path& path, const Motion& motion, double radius, double s_hi,
+                              Support& hit, bool& has_hit) const {
   const Object& a = m_contacts[static_cast<std::size_t>(motion.a)];
   const Object* b = motion.b >= 0 ? &m_contacts[static_cast<std::size_t>(motion.b)] : nullptr;
   const auto active = [&](const Object& o) { return o.tag == a.tag || (b && o.tag == b->tag); };
@@ -451,17 +452,25 @@ double Depositor::first_event(const Path& path, const Motion& motion, double rad
       for (const auto& o : *list) {
         if (active(o) || o.kind == Object::Kind::Cylinder) continue;
         const double s = first_gap_zero([&](double t) { return o.gap(path.at(t)); }, best, touching(o));
-        best = std::min(best, s);
+        if (s < best) {
+          best = s;
+          hit = o.tag;
+          has_hit = true;
+        }
       }
     }
     return best;
   }
 
   const Circle& circle = path.circle;
-  const auto consider = [&](double phi, bool at_start_ok, auto&& entering) {
+  const auto consider = [&](const Object& o, double phi, bool at_start_ok, auto&& entering) {
     const double s = path.s_of(phi);
     if (s > best || (!at_start_ok && s < start_tol)) return;
-    if (entering(s)) best = s;
+    if (entering(s)) {
+      best = s;
+      hit = o.tag;
+      has_hit = true;
+    }
   };
   std::array<double, 2> phi{};
   for (const auto& o : m_candidates) {
@@ -469,7 +478,7 @@ double Depositor::first_event(const Path& path, const Motion& motion, double rad
     const bool start_ok = !touching(o);
     const int k = circle_meets_sphere(circle, o.sphere(), phi);
     for (int i = 0; i < k; ++i) {
-      consider(phi[static_cast<std::size_t>(i)], start_ok,
+      consider(o, phi[static_cast<std::size_t>(i)], start_ok,
                [&](double s) { return (path.at(s) - o.c).dot(path.tangent(s)) < 0.0; });
     }
   }
@@ -479,7 +488,7 @@ double Depositor::first_event(const Path& path, const Motion& motion, double rad
     if (o.kind == Object::Kind::Plane) {
       const int k = circle_meets_plane(circle, o.plane(), phi);
       for (int i = 0; i < k; ++i) {
-        consider(phi[static_cast<std::size_t>(i)], start_ok,
+        consider(o, phi[static_cast<std::size_t>(i)], start_ok,
                  [&](double s) { return o.c.dot(path.tangent(s)) < 0.0; });
       }
     } else {
@@ -489,7 +498,7 @@ double Depositor::first_event(const Path& path, const Motion& motion, double rad
       std::array<double, 4> roots{};
       const int k = circle_meets_cylinder(circle, o.R, roots);
       for (int i = 0; i < k; ++i) {
-        consider(roots[static_cast<std::size_t>(i)], start_ok, [&](double s) {
+        consider(o, roots[static_cast<std::size_t>(i)], start_ok, [&](double s) {
           const Vec3 q = path.at(s);
           const Vec3 t = path.tangent(s);
           return q.x() * t.x() + q.y() * t.y() > 0.0;
@@ -528,7 +537,10 @@ double Depositor::first_event(const Path& path, const Motion& motion, double rad
       const double first = std::asin(q);
       for (double ph : {first, pi - first}) {
         const double s = path.s_of(ph);
-        if (s >= start_tol && s < best) best = s;
+        if (s >= start_tol && s < best) {
+          best = s;
+          has_hit = false;  // a support lets go: no new contact
+        }
       }
     }
   }
@@ -569,8 +581,12 @@ DropResult Depositor::drop(double x, double y, double radius) {
   fall(p, radius);
   contacts_at(p);
   DropResult result;
+  int stalled = 0;  // consecutive segments that did not move the sphere
   for (int roll = 1; roll <= m_max_rolls; ++roll) {
-    const Motion motion = choose(p);
+    // A state that round-off keeps from resolving (a support whose force is zero to 1e-10 at
+    // a point where two paths meet) is taken as a rest; the packer's independent support
+    // check then counts it in unstable_count if it does not hold the sphere.
+    const Motion motion = stalled > 16 ? Motion{} : choose(p);
     if (motion.kind == Motion::Kind::Fall) {
       fall(p, radius);
       contacts_at(p);
@@ -606,21 +622,38 @@ DropResult Depositor::drop(double x, double y, double radius) {
     // end early at a new contact, so a circle is searched in pieces whose ball is a fraction
     // of the moving radius: each grid query then visits few cells.
     double s = path.s_end;
+    Support hit;
+    bool has_hit = false;
     if (path.kind == Path::Kind::Circle) {
       const double piece = 4.0 * std::asin(std::min(1.0, piece_ball_rel * radius / (2.0 * path.circle.radius)));
       for (double s_lo = 0.0;;) {
         const double s_hi = std::min(path.s_end, s_lo + piece);
         gather(path.at(0.5 * (s_lo + s_hi)), 2.0 * path.circle.radius * std::sin(0.25 * (s_hi - s_lo)), radius);
-        s = first_event(path, motion, radius, s_hi);
+        s = first_event(path, motion, radius, s_hi, hit, has_hit);
         if (s < s_hi || s_hi >= path.s_end) break;
         s_lo = s_hi;
       }
     } else {
       gather(path.ball_centre, path.ball_radius, radius);
-      s = first_event(path, motion, radius, path.s_end);
+      s = first_event(path, motion, radius, path.s_end, hit, has_hit);
     }
+    const Vec3 before = p;
     p = path.at(s);
+    if (path.kind == Path::Kind::CylinderGroove && s >= path.s_end) {
+      // The end of the curve, where sphere a's force vanishes, is its equator: the square root
+      // there turns round-off in cos β into ~1e-8 of height; the height is exact.
+      p.z() = path.ca.z();
+    }
+    stalled = (p - before).norm() <= 1e-14 * radius ? stalled + 1 : 0;
     contacts_at(p);
+    // The object that ended the segment touches by definition, whatever round-off says.
+    if (has_hit && std::none_of(m_contacts.begin(), m_contacts.end(), [&](const Object& o) { return o.tag == hit; })) {
+      for (const auto* list : {&m_candidates, &m_walls}) {
+        for (const auto& o : *list) {
+          if (o.tag == hit) m_contacts.push_back(o);
+        }
+      }
+    }
   }
   std::ostringstream msg;
   msg << "deposition: sphere " << m_x.size() + 1 << " (radius " << format_value(radius)

@@ -103,7 +103,8 @@ class Depositor {
   void contacts_at(const Vec3& p);
   Motion choose(const Vec3& p) const;
   Path make_path(const Motion& motion, const Vec3& p) const;
-  double first_event(const Path& path, const Motion& motion, double radius, double s_hi) const;
+  double first_event(const Path& path, const Motion& motion, double radius, double s_hi, Support& hit,
+                     bool& has_hit) const;
   void polish(Vec3& p) const;
   double local_top(double x, double y, double reach) const;
   std::size_t column_of(int i, int j) const;
