@@ -137,6 +137,7 @@ void Depositor::add(const Vec3& centre, double radius) {
   const auto id = static_cast<std::uint32_t>(m_x.size());
   m_x.push_back(centre);
   m_r.push_back(radius);
+  m_xr.push_back({centre.x(), centre.y(), centre.z(), radius});
   m_grid.insert(id, centre, radius);
   const Domain& d = m_grid.domain();
   const int i = static_cast<int>(std::floor((centre.x() - d.lower.x()) / m_column_edge[0]));
@@ -203,7 +204,8 @@ void Depositor::gather(const Vec3& centre, double reach, double radius) {
   m_grid.for_each_candidate(centre, reach + radius, 0.0, [&](std::uint32_t j) {
     // Minimum image without a libm call (std::round is one): stored centres lie in the
     // primary cell and the query centre within a few diameters of it.
-    Vec3 sep = m_x[j] - centre;
+    const auto& xr = m_xr[j];
+    Vec3 sep(xr[0] - centre.x(), xr[1] - centre.y(), xr[2] - centre.z());
     for (int a = 0; a < 2; ++a) {
       if (!d.periodic[static_cast<std::size_t>(a)]) continue;
       const double l = d.upper[a] - d.lower[a];
@@ -211,7 +213,7 @@ void Depositor::gather(const Vec3& centre, double reach, double radius) {
       while (sep[a] < -0.5 * l) sep[a] += l;
     }
     const Vec3 c = centre + sep;
-    const double R = radius + m_r[j];
+    const double R = radius + xr[3];
     const double limit = reach + R + tol;
     if ((c - centre).squaredNorm() >= limit * limit) return;
     Object o;

@@ -115,6 +115,7 @@ class Depositor {
   double m_r_max;
   std::vector<Vec3> m_x;
   std::vector<double> m_r;
+  std::vector<std::array<double, 4>> m_xr;  // centre and radius together: one cache line per candidate
 
   // Highest top (z + r) of the spheres whose centre lies in each column: where a fall starts.
   double m_column_edge[2] = {1.0, 1.0};

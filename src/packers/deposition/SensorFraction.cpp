@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: MIT
 #include "packers/deposition/SensorFraction.hpp"
 
+#include "geometry/SphereVolumes.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -12,100 +14,9 @@
 namespace beadpack {
 
 namespace {
-
-constexpr double pi = std::numbers::pi;
 constexpr double inf = std::numeric_limits<double>::infinity();
-
-// Gauss–Legendre nodes and weights on [−1, 1] (Newton on P_n).
-template <int N>
-struct GaussLegendre {
-  std::array<double, N> x{};
-  std::array<double, N> w{};
-  GaussLegendre() {
-    for (int i = 0; i < N; ++i) {
-      double t = std::cos(pi * (i + 0.75) / (N + 0.5));
-      double dp = 1.0;
-      for (int it = 0; it < 100; ++it) {
-        double p0 = 1.0, p1 = t;
-        for (int k = 2; k <= N; ++k) {
-          const double p2 = ((2.0 * k - 1.0) * t * p1 - (k - 1.0) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-        dp = N * (t * p1 - p0) / (t * t - 1.0);
-        const double step = p1 / dp;
-        t -= step;
-        if (std::abs(step) < 1e-16) break;
-      }
-      x[static_cast<std::size_t>(i)] = t;
-      w[static_cast<std::size_t>(i)] = 2.0 / ((1.0 - t * t) * dp * dp);
-    }
-  }
-};
-
-// ∫ sqrt(ρ² − u²) du.
-double chord_integral(double u, double rho) {
-  u = std::clamp(u, -rho, rho);
-  return 0.5 * (u * std::sqrt(std::max(0.0, rho * rho - u * u)) + rho * rho * std::asin(u / rho));
-}
-
-// Area of the disc (centre (cx, cy), radius ρ) inside [x0, x1] × [y0, y1] (bounds may be ±∞).
-double disc_rectangle_area(double cx, double cy, double rho, double x0, double x1, double y0, double y1) {
-  const double a = std::max(x0 - cx, -rho);
-  const double b = std::min(x1 - cx, rho);
-  if (!(b > a)) return 0.0;
-  const double ylo = y0 - cy;
-  const double yhi = y1 - cy;
-  // Breakpoints where the chord's ends cross y = ylo or y = yhi.
-  std::array<double, 6> u{a, b, 0, 0, 0, 0};
-  int n = 2;
-  for (double yb : {ylo, yhi}) {
-    if (std::abs(yb) < rho) {
-      const double xb = std::sqrt(rho * rho - yb * yb);
-      for (double v : {-xb, xb}) {
-        if (v > a && v < b) u[static_cast<std::size_t>(n++)] = v;
-      }
-    }
-  }
-  std::sort(u.begin(), u.begin() + n);
-  double area = 0.0;
-  for (int k = 0; k + 1 < n; ++k) {
-    const double lo = u[static_cast<std::size_t>(k)];
-    const double hi = u[static_cast<std::size_t>(k + 1)];
-    if (!(hi > lo)) continue;
-    const double mid = 0.5 * (lo + hi);
-    const double c = std::sqrt(std::max(0.0, rho * rho - mid * mid));
-    // On this piece each end of the y-range is either the chord's end or the rectangle's.
-    const bool top_is_chord = c < yhi;
-    const bool bottom_is_chord = -c > ylo;
-    if (!(std::min(c, yhi) > std::max(-c, ylo))) continue;
-    const double chord = chord_integral(hi, rho) - chord_integral(lo, rho);
-    area += (top_is_chord ? chord : yhi * (hi - lo)) - (bottom_is_chord ? -chord : ylo * (hi - lo));
-  }
-  return area;
-}
-
-// Area of the disc (radius ρ, centre at distance d from the axis) inside the disc of radius R.
-double disc_disc_area(double rho, double d, double R) {
-  if (d + rho <= R) return pi * rho * rho;
-  if (d >= rho + R) return 0.0;
-  if (d + R <= rho) return pi * R * R;
-  const double a1 = std::acos(std::clamp((d * d + rho * rho - R * R) / (2.0 * d * rho), -1.0, 1.0));
-  const double a2 = std::acos(std::clamp((d * d + R * R - rho * rho) / (2.0 * d * R), -1.0, 1.0));
-  const double k = 0.5 * std::sqrt(std::max(0.0, (-d + rho + R) * (d + rho - R) * (d - rho + R) * (d + rho + R)));
-  return rho * rho * a1 + R * R * a2 - k;
-}
-
+constexpr double pi = std::numbers::pi;
 }  // namespace
-
-double sphere_slab_volume(const Vec3& centre, double radius, double z_lo, double z_hi) {
-  const double a = std::clamp(z_lo - centre.z(), -radius, radius);
-  const double b = std::clamp(z_hi - centre.z(), -radius, radius);
-  if (!(b > a)) return 0.0;
-  // ∫ π (r² − u²) du.
-  const auto F = [&](double u) { return pi * (radius * radius * u - u * u * u / 3.0); };
-  return F(b) - F(a);
-}
 
 SensorFraction sensor_fraction(const Packing& packing, const AnalysisSettings::SensorInset& inset) {
   SensorFraction out;
@@ -177,40 +88,17 @@ SensorFraction sensor_fraction(const Packing& packing, const AnalysisSettings::S
     return out;
   }
 
-  static const GaussLegendre<32> gl;
+  // Exact sphere ∩ region volumes (geometry/SphereVolumes); only spheres reaching into the
+  // region's height range are cut.
+  const Vec3 box_lo(box[0], box[2], out.z_lo);
+  const Vec3 box_hi(box[1], box[3], out.z_hi);
   double solid = 0.0;
   for (std::size_t i = 0; i < packing.size(); ++i) {
     const Vec3& x = packing.x[i];
     const double r = packing.r[i];
     if (x.z() + r <= out.z_lo || x.z() - r >= out.z_hi) continue;
-    bool inside = false;
-    bool outside = false;
-    double d = 0.0;
-    if (c.is_cylinder()) {
-      d = std::hypot(x.x(), x.y());
-      inside = d + r <= R_in;
-      outside = d - r >= R_in;
-    } else {
-      inside = x.x() - r >= box[0] && x.x() + r <= box[1] && x.y() - r >= box[2] && x.y() + r <= box[3];
-      outside = x.x() + r <= box[0] || x.x() - r >= box[1] || x.y() + r <= box[2] || x.y() - r >= box[3];
-    }
-    if (outside) continue;
-    if (inside) {
-      solid += sphere_slab_volume(x, r, out.z_lo, out.z_hi);
-      continue;
-    }
-    // z = x.z + r sin t: the slice area is smooth in t, so the quadrature converges fast.
-    const double t0 = std::asin(std::clamp((out.z_lo - x.z()) / r, -1.0, 1.0));
-    const double t1 = std::asin(std::clamp((out.z_hi - x.z()) / r, -1.0, 1.0));
-    double v = 0.0;
-    for (std::size_t k = 0; k < gl.x.size(); ++k) {
-      const double t = 0.5 * (t0 + t1) + 0.5 * (t1 - t0) * gl.x[k];
-      const double rho = r * std::cos(t);
-      const double slice = c.is_cylinder() ? disc_disc_area(rho, d, R_in)
-                                           : disc_rectangle_area(x.x(), x.y(), rho, box[0], box[1], box[2], box[3]);
-      v += gl.w[k] * slice * r * std::cos(t);
-    }
-    solid += 0.5 * (t1 - t0) * v;
+    solid += c.is_cylinder() ? sphere_cylinder_volume(x, r, R_in, out.z_lo, out.z_hi)
+                             : sphere_box_volume(x, r, box_lo, box_hi);
   }
   out.phi = solid / (area * (out.z_hi - out.z_lo));
   return out;

@@ -11,9 +11,8 @@ namespace beadpack {
 /// the region's volume. The region is the vessel inset by `inset.wall` largest diameters from
 /// the side walls (periodic sides are not walls), `inset.base` from the base and `inset.top`
 /// below the bed top, the bed top being the mean over columns (two largest diameters wide) of
-/// the highest sphere top in each. Sphere volumes are cut exactly at the region's planes; the
-/// cut by the inner cylinder (or the inset box sides) is integrated over height with
-/// Gauss–Legendre quadrature of the exact disc ∩ cross-section areas (relative error < 1e-8).
+/// the highest sphere top in each. Each sphere's volume inside the region is exact
+/// (geometry/SphereVolumes).
 struct SensorFraction {
   double phi = 0.0;        ///< packing fraction in the sensor region
   double z_lo = 0.0;       ///< region bottom, m
@@ -23,8 +22,5 @@ struct SensorFraction {
 };
 
 SensorFraction sensor_fraction(const Packing& packing, const AnalysisSettings::SensorInset& inset);
-
-/// Volume of the sphere (centre, radius) between the planes z = z_lo and z = z_hi, m³ (exact).
-double sphere_slab_volume(const Vec3& centre, double radius, double z_lo, double z_hi);
 
 }  // namespace beadpack

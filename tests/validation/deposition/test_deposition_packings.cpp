@@ -165,3 +165,20 @@ TEST_CASE("binary 1:3 with 25 vol% small packs denser than monodisperse", "[depo
   CHECK(find_overlaps(bin.packing, tol::hard_overlap_rel).empty());
   CHECK(std::get<std::int64_t>(*bin.info.find("unstable_count")) == 0);
 }
+
+TEST_CASE("more trials per sphere (keep the lowest drop) pack denser", "[deposition][validation]") {
+  // Jodrey & Tory's "tapped" variant: of k drops the lowest rest is kept. N = 8000 in a
+  // 15 d × 15 d periodic box (bed ≈ 40 d), seed 4: k = 4 must beat k = 1 by more than the
+  // statistical error of the sensor (~0.003); the paper-mono-35mm scene gives 0.585 → 0.596.
+  SilentProgress quiet;
+  Scene scene = box_scene(8000, 15.0, 0.0);
+  const RunResult one = run_deposition(scene, 4, quiet);
+  scene.deposition.trials = 4;
+  const RunResult four = run_deposition(scene, 4, quiet);
+  const double phi1 = bulk_fraction(one.packing, 5 * d_large, 5 * d_large);
+  const double phi4 = bulk_fraction(four.packing, 5 * d_large, 5 * d_large);
+  WARN("bulk phi: trials 1 " << phi1 << ", trials 4 " << phi4);
+  CHECK(phi4 > phi1 + 0.005);
+  CHECK(find_overlaps(four.packing, tol::hard_overlap_rel).empty());
+  CHECK(std::get<std::int64_t>(*four.info.find("unstable_count")) == 0);
+}
