@@ -118,20 +118,40 @@ int circle_meets_plane(const Circle& circle, const CentrePlane& plane, std::arra
 }
 
 int circle_meets_cylinder(const Circle& circle, double W, std::array<double, 4>& phi) {
-  // f(φ) = x² + y² − W² along the circle; scaled by 1/W so that it reads as a length.
+  // x² + y² − W² along the circle is a trigonometric polynomial of degree 2,
+  // f(φ) = a0 + a1 cos φ + b1 sin φ + a2 cos 2φ + b2 sin 2φ (scaled by 1/W to read as a length).
+  const double rho = circle.radius;
+  const double mx = circle.centre.x(), my = circle.centre.y();
+  const double e1x = circle.e1.x(), e1y = circle.e1.y(), e2x = circle.e2.x(), e2y = circle.e2.y();
+  const double e11 = e1x * e1x + e1y * e1y, e22 = e2x * e2x + e2y * e2y, e12 = e1x * e2x + e1y * e2y;
+  const double a0 = (mx * mx + my * my + 0.5 * rho * rho * (e11 + e22) - W * W) / W;
+  const double a1 = 2.0 * rho * (mx * e1x + my * e1y) / W;
+  const double b1 = 2.0 * rho * (mx * e2x + my * e2y) / W;
+  const double a2 = 0.5 * rho * rho * (e11 - e22) / W;
+  const double b2 = rho * rho * e12 / W;
+  // No root when f keeps one sign: the circle stays inside (or outside) the cylinder.
+  const double swing = std::hypot(a1, b1) + std::hypot(a2, b2);
+  if (a0 + swing < 0.0 || a0 - swing > 0.0) return 0;
   const auto f = [&](double t) {
-    const Vec3 p = circle.at(t);
-    return (p.x() * p.x() + p.y() * p.y() - W * W) / W;
+    const double c = std::cos(t), s = std::sin(t);
+    return a0 + a1 * c + b1 * s + a2 * (c * c - s * s) + b2 * (2.0 * s * c);
   };
-  // f is a trigonometric polynomial of degree 2 (≤ 4 roots, ≤ 4 extrema): 64 samples isolate
-  // every sign change, and an extremum between samples that dips through zero (two close
-  // roots) is caught by refining each sampled local extremum.
+  // ≤ 4 roots and ≤ 4 extrema: 64 samples isolate every sign change, and an extremum between
+  // samples that dips through zero (two close roots) is caught by refining each sampled
+  // local extremum. The samples' cosines come from one rotation recurrence (no libm calls).
   constexpr int n = 64;
   std::array<double, n + 1> t{};
   std::array<double, n + 1> v{};
+  const double step = 2.0 * pi / n;
+  const double cs = std::cos(step), sn = std::sin(step);
+  double c = -1.0, s = 0.0;  // φ = −π
   for (int i = 0; i <= n; ++i) {
-    t[static_cast<std::size_t>(i)] = -pi + 2.0 * pi * i / n;
-    v[static_cast<std::size_t>(i)] = f(t[static_cast<std::size_t>(i)]);
+    const auto ui = static_cast<std::size_t>(i);
+    t[ui] = -pi + step * i;
+    v[ui] = a0 + a1 * c + b1 * s + a2 * (c * c - s * s) + b2 * (2.0 * s * c);
+    const double c_next = c * cs - s * sn;
+    s = s * cs + c * sn;
+    c = c_next;
   }
   int count = 0;
   const auto push = [&](double root) {
@@ -155,7 +175,7 @@ int circle_meets_cylinder(const Circle& circle, double W, std::array<double, 4>&
     const bool is_min = v[ui] <= v[prev] && v[ui] <= v[ui + 1];
     const bool is_max = v[ui] >= v[prev] && v[ui] >= v[ui + 1];
     if (!is_min && !is_max) continue;
-    const double lo = t[ui] - 2.0 * pi / n;
+    const double lo = t[ui] - step;
     const double hi = t[ui + 1];
     const double te = golden_extremum(f, lo, hi, is_min);
     const double fe = f(te);

@@ -59,23 +59,30 @@ double golden_extremum(F&& f, double lo, double hi, bool minimum) {
   return 0.5 * (a + b);
 }
 
-/// The first s in [0, s_end] where the gap g(s) (> 0: clear) reaches 0, or +∞. Samples are
-/// dense at both ends (a contact right after the start, and the path's end where curves on
-/// the cylinder turn vertical); a sampled minimum is refined, so a gap that dips below zero
-/// between two samples is not missed. With `touching_at_start` the object touches at s = 0
-/// and the path moves off it: the first, tiny interval is not a contact.
-template <class G>
-double first_gap_zero(G&& g, double s_end, bool touching_at_start) {
-  constexpr int n = 32;
-  std::array<double, n + 2> s{};
-  std::array<double, n + 2> v{};
+/// Sample points of a path parameter s ∈ [0, s_end] for `first_gap_zero`: dense at both ends
+/// (a contact right after the start, and the end of curves on the cylinder that turn
+/// vertical), the first interval tiny.
+inline constexpr int gap_samples = 34;
+inline std::array<double, gap_samples> gap_sample_points(double s_end) {
+  std::array<double, gap_samples> s{};
   s[0] = 0.0;
   s[1] = 1e-7 * s_end;
+  constexpr int n = gap_samples - 2;
   for (int k = 1; k <= n; ++k) {
     const double u = static_cast<double>(k) / n;
     s[static_cast<std::size_t>(k + 1)] = s_end * (0.5 - 0.5 * std::cos(std::acos(-1.0) * u));
   }
-  for (std::size_t i = 0; i < s.size(); ++i) v[i] = g(s[i]);
+  return s;
+}
+
+/// The first s where the gap g(s) (> 0: clear) reaches 0, or +∞, from its values `v` at the
+/// samples `s` (gap_sample_points): a sign change is bisected, and a sampled local minimum is
+/// refined so that a gap that dips below zero between two samples is not missed. With
+/// `touching_at_start` the object touches at s = 0 and the path moves off it: the first,
+/// tiny interval is not a contact.
+template <class G>
+double first_gap_zero(G&& g, const std::array<double, gap_samples>& s, const std::array<double, gap_samples>& v,
+                      bool touching_at_start) {
   if (!touching_at_start && v[0] <= 0.0) return 0.0;
   for (std::size_t i = 0; i + 1 < s.size(); ++i) {
     if (touching_at_start && i == 0) continue;

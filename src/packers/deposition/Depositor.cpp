@@ -450,10 +450,21 @@ double Depositor::first_event(const Path& path, const Motion& motion, double rad
   double best = s_hi;
 
   if (path.kind == Path::Kind::CylinderGroove) {
+    // The curve is sampled once; each object's gap is scanned on the samples.
+    const auto s_grid = gap_sample_points(s_hi);
+    std::array<Vec3, gap_samples> points{};
+    for (std::size_t i = 0; i < points.size(); ++i) points[i] = path.at(s_grid[i]);
+    std::array<double, gap_samples> v{};
     for (const auto* list : {&m_candidates, &m_walls}) {
       for (const auto& o : *list) {
         if (active(o) || o.kind == Object::Kind::Cylinder) continue;
-        const double s = first_gap_zero([&](double t) { return o.gap(path.at(t)); }, best, touching(o));
+        // The curve lies on the cylinder x² + y² = W²: a sphere farther from it cannot be met.
+        if (o.kind == Object::Kind::Sphere &&
+            std::abs(std::sqrt(o.c.x() * o.c.x() + o.c.y() * o.c.y()) - path.W) >= o.R) {
+          continue;
+        }
+        for (std::size_t i = 0; i < points.size(); ++i) v[i] = o.gap(points[i]);
+        const double s = first_gap_zero([&](double t) { return o.gap(path.at(t)); }, s_grid, v, touching(o));
         if (s < best) {
           best = s;
           hit = o.tag;
