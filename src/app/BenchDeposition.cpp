@@ -87,14 +87,16 @@ int bench_deposition(const BenchOptions& options) {
     std::cout << std::left << std::setw(32) << row.name << std::right << std::setw(9) << row.spheres
               << std::setw(10) << std::fixed << std::setprecision(2) << row.seconds << std::setw(12)
               << std::setprecision(0) << row.per_s << std::setw(10) << std::setprecision(2)
-              << row.cpu_seconds << std::setw(12) << std::setprecision(0) << row.per_cpu_s << std::setw(9) << std::setprecision(4) << row.phi
-              << std::setw(10) << row.unstable << std::setw(12) << std::scientific << std::setprecision(1)
-              << row.max_overlap << std::defaultfloat << "\n";
+              << row.cpu_seconds << std::setw(12) << std::setprecision(0) << row.per_cpu_s
+              << std::setw(9) << std::setprecision(4) << row.phi << std::setw(10) << row.unstable
+              << std::setw(12) << std::scientific << std::setprecision(1) << row.max_overlap
+              << std::defaultfloat << "\n";
   };
   std::cout << std::left << std::setw(32) << "deposition" << std::right << std::setw(9) << "spheres"
-            << std::setw(10) << "seconds" << std::setw(12) << "spheres/s" << std::setw(10) << "cpu s"
-            << std::setw(12) << "per cpu s" << std::setw(9) << "phi"
-            << std::setw(10) << "unstable" << std::setw(12) << "overlap" << "\n";
+            << std::setw(10) << "seconds" << std::setw(12) << "spheres/s" << std::setw(10)
+            << "cpu s" << std::setw(12) << "per cpu s" << std::setw(9) << "phi" << std::setw(10)
+            << "unstable" << std::setw(12) << "overlap"
+            << "\n";
   nlohmann::json out;
   if (!options.scenes.empty()) {
     for (const auto& file : options.scenes) {
@@ -102,8 +104,9 @@ int bench_deposition(const BenchOptions& options) {
       print(rows.back());
     }
   } else {
-    const std::vector<std::size_t> sizes =
-        options.quick ? std::vector<std::size_t>{10000} : std::vector<std::size_t>{10000, 100000, 1000000};
+    const std::vector<std::size_t> sizes = options.quick
+                                               ? std::vector<std::size_t>{10000}
+                                               : std::vector<std::size_t>{10000, 100000, 1000000};
     for (bool binary : {false, true}) {
       double t5 = 0.0, t6 = 0.0, c5 = 0.0, c6 = 0.0;
       for (std::size_t n : sizes) {
@@ -132,10 +135,15 @@ int bench_deposition(const BenchOptions& options) {
   }
   int code = 0;
   for (const auto& row : rows) {
-    out["runs"].push_back({{"name", row.name}, {"spheres", row.spheres}, {"seconds", row.seconds},
-                           {"spheres_per_s", row.per_s}, {"cpu_seconds", row.cpu_seconds},
-                           {"spheres_per_cpu_s", row.per_cpu_s}, {"packing_fraction", row.phi},
-                           {"unstable_count", row.unstable}, {"max_overlap_rel", row.max_overlap}});
+    out["runs"].push_back({{"name", row.name},
+                           {"spheres", row.spheres},
+                           {"seconds", row.seconds},
+                           {"spheres_per_s", row.per_s},
+                           {"cpu_seconds", row.cpu_seconds},
+                           {"spheres_per_cpu_s", row.per_cpu_s},
+                           {"packing_fraction", row.phi},
+                           {"unstable_count", row.unstable},
+                           {"max_overlap_rel", row.max_overlap}});
     if (row.unstable != 0 || row.max_overlap > 1e-12) code = 1;  // a broken packing fails the bench
   }
   if (!options.out.empty()) write_file_atomic(options.out, out.dump(2) + "\n");

@@ -4,11 +4,11 @@
 // doi:10.1177/003754977903200102): intersections of centre spheres, planes and the cylinder.
 #include "geometry/RestPosition.hpp"
 
-#include "geometry/RestRoots.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include "geometry/RestRoots.hpp"
 
 namespace beadpack {
 
@@ -48,7 +48,9 @@ std::optional<Vec3> nearest(const Circle& circle, const std::array<double, N>& p
 
 }  // namespace
 
-Vec3 Circle::at(double phi) const { return centre + radius * (std::cos(phi) * e1 + std::sin(phi) * e2); }
+Vec3 Circle::at(double phi) const {
+  return centre + radius * (std::cos(phi) * e1 + std::sin(phi) * e2);
+}
 
 double Circle::angle_of(const Vec3& p) const {
   const Vec3 d = p - centre;
@@ -123,7 +125,8 @@ int circle_meets_cylinder(const Circle& circle, double W, std::array<double, 4>&
   const double rho = circle.radius;
   const double mx = circle.centre.x(), my = circle.centre.y();
   const double e1x = circle.e1.x(), e1y = circle.e1.y(), e2x = circle.e2.x(), e2y = circle.e2.y();
-  const double e11 = e1x * e1x + e1y * e1y, e22 = e2x * e2x + e2y * e2y, e12 = e1x * e2x + e1y * e2y;
+  const double e11 = e1x * e1x + e1y * e1y, e22 = e2x * e2x + e2y * e2y,
+               e12 = e1x * e2x + e1y * e2y;
   const double a0 = (mx * mx + my * my + 0.5 * rho * rho * (e11 + e22) - W * W) / W;
   const double a1 = 2.0 * rho * (mx * e1x + my * e1y) / W;
   const double b1 = 2.0 * rho * (mx * e2x + my * e2y) / W;

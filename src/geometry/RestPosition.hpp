@@ -11,10 +11,9 @@
 // wall puts it on a plane shifted by r; touching the cylinder wall of radius R_c puts it on
 // the cylinder x² + y² = (R_c − r)². Units are metres throughout.
 
+#include <Eigen/Geometry>
 #include <array>
 #include <optional>
-
-#include <Eigen/Geometry>
 
 #include "core/Vec3.hpp"
 

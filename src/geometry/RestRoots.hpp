@@ -81,8 +81,8 @@ inline std::array<double, gap_samples> gap_sample_points(double s_end) {
 /// `touching_at_start` the object touches at s = 0 and the path moves off it: the first,
 /// tiny interval is not a contact.
 template <class G>
-double first_gap_zero(G&& g, const std::array<double, gap_samples>& s, const std::array<double, gap_samples>& v,
-                      bool touching_at_start) {
+double first_gap_zero(G&& g, const std::array<double, gap_samples>& s,
+                      const std::array<double, gap_samples>& v, bool touching_at_start) {
   if (!touching_at_start && v[0] <= 0.0) return 0.0;
   for (std::size_t i = 0; i + 1 < s.size(); ++i) {
     if (touching_at_start && i == 0) continue;

@@ -8,8 +8,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cmath>
+#include <ctime>
 #include <numbers>
 #include <optional>
 
@@ -29,18 +29,22 @@ void validate(const Scene& scene, double d_max) {
     throw InputError("deposition.trials = " + std::to_string(s.trials) + " must be at least 1");
   }
   if (s.max_rolls < 1) {
-    throw InputError("deposition.max_rolls = " + std::to_string(s.max_rolls) + " must be at least 1");
+    throw InputError("deposition.max_rolls = " + std::to_string(s.max_rolls) +
+                     " must be at least 1");
   }
   const Container& c = scene.container;
   if (c.is_cylinder()) {
     if (!(c.diameter > d_max)) {
       throw InputError("container.diameter = " + format_value(c.diameter) +
-                       " m must exceed the largest bead diameter " + format_value(d_max) + " m for deposition");
+                       " m must exceed the largest bead diameter " + format_value(d_max) +
+                       " m for deposition");
     }
     return;
   }
   if (c.periodic[2]) {
-    throw InputError("container.periodic = [.., .., true] is not allowed for deposition: spheres settle on the base z = 0");
+    throw InputError(
+        "container.periodic = [.., .., true] is not allowed for deposition: spheres settle on the "
+        "base z = 0");
   }
   for (int a = 0; a < 2; ++a) {
     const bool periodic = c.periodic[static_cast<std::size_t>(a)];
@@ -48,9 +52,10 @@ void validate(const Scene& scene, double d_max) {
     // one neighbour; a walled side must hold one sphere.
     const double need = periodic ? 3.0 * d_max : d_max;
     if (!(c.size[a] > need)) {
-      throw InputError(std::string("container.size[") + std::to_string(a) + "] = " + format_value(c.size[a]) +
-                       " m is too small for deposition: at least " + format_value(need) + " m (" +
-                       (periodic ? "three largest diameters on a periodic side" : "one largest diameter") + ")");
+      throw InputError(
+          std::string("container.size[") + std::to_string(a) + "] = " + format_value(c.size[a]) +
+          " m is too small for deposition: at least " + format_value(need) + " m (" +
+          (periodic ? "three largest diameters on a periodic side" : "one largest diameter") + ")");
     }
   }
 }

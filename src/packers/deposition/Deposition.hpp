@@ -8,7 +8,8 @@
 
 namespace beadpack {
 
-/// Packs `scene` with the deposition method (see this folder's files for the algorithm and its papers).
+/// Packs `scene` with the deposition method (see this folder's files for the algorithm and its
+/// papers).
 RunResult run_deposition(const Scene& scene, std::uint64_t seed, Progress& progress);
 
 }  // namespace beadpack

@@ -68,7 +68,8 @@ struct Depositor::Path {
   // β = beta0 + s from the azimuth of a (direction sigma), on the upper branch above a.
   Vec3 ca = Vec3::Zero();
   double Ra = 0.0, W = 0.0, psi_a = 0.0, rho_a = 0.0, beta0 = 0.0;
-  // A ball holding the whole segment (where to look for new contacts).
+  // Wall groove: a ball holding the whole curve (where to look for new contacts); circles are
+  // searched piece by piece instead.
   Vec3 ball_centre = Vec3::Zero();
   double ball_radius = 0.0;
 
@@ -100,10 +101,12 @@ Depositor::Depositor(const Container& container, double r_min, double r_max, dou
     const double length = d.upper[a] - d.lower[a];
     const double edge = 2.0 * r_max;
     const bool periodic = d.periodic[static_cast<std::size_t>(a)];
-    m_columns[a] = std::max(1, static_cast<int>(periodic ? std::floor(length / edge) : std::ceil(length / edge)));
+    m_columns[a] = std::max(
+        1, static_cast<int>(periodic ? std::floor(length / edge) : std::ceil(length / edge)));
     m_column_edge[a] = periodic ? length / m_columns[a] : edge;
   }
-  m_top.assign(static_cast<std::size_t>(m_columns[0]) * static_cast<std::size_t>(m_columns[1]), -inf);
+  m_top.assign(static_cast<std::size_t>(m_columns[0]) * static_cast<std::size_t>(m_columns[1]),
+               -inf);
 }
 
 std::size_t Depositor::column_of(int i, int j) const {
@@ -251,8 +254,8 @@ void Depositor::fall(Vec3& p, double radius) {
     for (const auto& k : m_candidates) {
       const auto z = drop_height(p.x(), p.y(), k.sphere());
       if (!z || *z > p.z() + tol) continue;  // missed, or above the start (p lies below it)
-      if (p.z() - *z < tol &&
-          std::any_of(m_contacts.begin(), m_contacts.end(), [&](const Object& o) { return o.tag == k.tag; })) {
+      if (p.z() - *z < tol && std::any_of(m_contacts.begin(), m_contacts.end(),
+                                          [&](const Object& o) { return o.tag == k.tag; })) {
         continue;  // touching at the start and falling away from it
       }
       best = std::max(best, *z);
@@ -312,8 +315,9 @@ Depositor::Path Depositor::make_path(const Motion& motion, const Vec3& p) const 
     const Object* o = &m_contacts[static_cast<std::size_t>(motion.b)];
     if (s->kind != Object::Kind::Sphere) std::swap(s, o);
     if (o->kind == Object::Kind::Sphere || o->kind == Object::Kind::Plane) {
-      const auto circle = o->kind == Object::Kind::Sphere ? sphere_sphere_circle(s->sphere(), o->sphere())
-                                                          : sphere_plane_circle(s->sphere(), o->plane());
+      const auto circle = o->kind == Object::Kind::Sphere
+                              ? sphere_sphere_circle(s->sphere(), o->sphere())
+                              : sphere_plane_circle(s->sphere(), o->plane());
       if (circle) {
         circle_path(*circle);
       } else {
@@ -346,13 +350,6 @@ Depositor::Path Depositor::make_path(const Motion& motion, const Vec3& p) const 
       path.ball_radius = s->R;
       return path;
     }
-  }
-  if (path.s_end >= pi) {
-    path.ball_centre = path.circle.centre;
-    path.ball_radius = path.circle.radius;
-  } else {
-    path.ball_centre = path.at(0.5 * path.s_end);
-    path.ball_radius = 2.0 * path.circle.radius * std::sin(0.25 * path.s_end);
   }
   return path;
 }
@@ -395,7 +392,8 @@ Depositor::Motion Depositor::choose(const Vec3& p) const {
   };
   for (std::size_t a = 0; a < m; ++a) {
     for (std::size_t b = a + 1; b < m; ++b) {
-      if (m_contacts[a].kind != Object::Kind::Sphere && m_contacts[b].kind != Object::Kind::Sphere) continue;
+      if (m_contacts[a].kind != Object::Kind::Sphere && m_contacts[b].kind != Object::Kind::Sphere)
+        continue;
       Vec3 t = normal[a].cross(normal[b]);
       const double tn = t.norm();
       if (tn < 1e-9) continue;
@@ -429,7 +427,8 @@ Depositor::Motion Depositor::choose(const Vec3& p) const {
   }
   for (std::size_t a = 0; a < m; ++a) {
     for (std::size_t b = a + 1; b < m; ++b) {
-      if (m_contacts[a].kind != Object::Kind::Sphere && m_contacts[b].kind != Object::Kind::Sphere) continue;
+      if (m_contacts[a].kind != Object::Kind::Sphere && m_contacts[b].kind != Object::Kind::Sphere)
+        continue;
       const Vec3 t = normal[a].cross(normal[b]);
       if (t.norm() < 1e-9 || std::abs(t.normalized().z()) > 1e-9 || !pair_forces_ok(a, b)) continue;
       const Motion motion{Motion::Kind::Roll2, static_cast<int>(a), static_cast<int>(b)};
@@ -445,7 +444,8 @@ double Depositor::first_event(const Path& path, const Motion& motion, double rad
   const Object* b = motion.b >= 0 ? &m_contacts[static_cast<std::size_t>(motion.b)] : nullptr;
   const auto active = [&](const Object& o) { return o.tag == a.tag || (b && o.tag == b->tag); };
   const auto touching = [&](const Object& o) {
-    return std::any_of(m_contacts.begin(), m_contacts.end(), [&](const Object& c) { return c.tag == o.tag; });
+    return std::any_of(m_contacts.begin(), m_contacts.end(),
+                       [&](const Object& c) { return c.tag == o.tag; });
   };
   double best = s_hi;
 
@@ -464,7 +464,8 @@ double Depositor::first_event(const Path& path, const Motion& motion, double rad
           continue;
         }
         for (std::size_t i = 0; i < points.size(); ++i) v[i] = o.gap(points[i]);
-        const double s = first_gap_zero([&](double t) { return o.gap(path.at(t)); }, s_grid, v, touching(o));
+        const double s =
+            first_gap_zero([&](double t) { return o.gap(path.at(t)); }, s_grid, v, touching(o));
         if (s < best) {
           best = s;
           hit = o.tag;
@@ -507,7 +508,8 @@ double Depositor::first_event(const Path& path, const Motion& motion, double rad
     } else {
       // The cylinder wall: only when the segment reaches out to it.
       const Vec3& bc = path.circle.centre;
-      if (std::hypot(bc.x(), bc.y()) + path.circle.radius < o.R - contact_tol_rel * radius) continue;
+      if (std::hypot(bc.x(), bc.y()) + path.circle.radius < o.R - contact_tol_rel * radius)
+        continue;
       std::array<double, 4> roots{};
       const int k = circle_meets_cylinder(circle, o.R, roots);
       for (int i = 0; i < k; ++i) {
@@ -572,16 +574,24 @@ void Depositor::polish(Vec3& p) const {
   int ns = 0, np = 0;
   const Object* cyl = nullptr;
   for (const auto& o : m_contacts) {
-    if (o.kind == Object::Kind::Sphere) s[static_cast<std::size_t>(ns++)] = &o;
-    else if (o.kind == Object::Kind::Plane) f[static_cast<std::size_t>(np++)] = &o;
-    else cyl = &o;
+    if (o.kind == Object::Kind::Sphere)
+      s[static_cast<std::size_t>(ns++)] = &o;
+    else if (o.kind == Object::Kind::Plane)
+      f[static_cast<std::size_t>(np++)] = &o;
+    else
+      cyl = &o;
   }
   std::optional<Vec3> q;
-  if (ns == 3) q = rest_on_three_spheres(s[0]->sphere(), s[1]->sphere(), s[2]->sphere(), p);
-  else if (ns == 2 && np == 1) q = rest_on_two_spheres_and_plane(s[0]->sphere(), s[1]->sphere(), f[0]->plane(), p);
-  else if (ns == 1 && np == 2) q = rest_on_sphere_and_two_planes(s[0]->sphere(), f[0]->plane(), f[1]->plane(), p);
-  else if (ns == 2 && cyl) q = rest_on_two_spheres_and_cylinder(s[0]->sphere(), s[1]->sphere(), cyl->R, p);
-  else if (ns == 1 && np == 1 && cyl) q = rest_on_sphere_plane_cylinder(s[0]->sphere(), f[0]->plane(), cyl->R, p);
+  if (ns == 3)
+    q = rest_on_three_spheres(s[0]->sphere(), s[1]->sphere(), s[2]->sphere(), p);
+  else if (ns == 2 && np == 1)
+    q = rest_on_two_spheres_and_plane(s[0]->sphere(), s[1]->sphere(), f[0]->plane(), p);
+  else if (ns == 1 && np == 2)
+    q = rest_on_sphere_and_two_planes(s[0]->sphere(), f[0]->plane(), f[1]->plane(), p);
+  else if (ns == 2 && cyl)
+    q = rest_on_two_spheres_and_cylinder(s[0]->sphere(), s[1]->sphere(), cyl->R, p);
+  else if (ns == 1 && np == 1 && cyl)
+    q = rest_on_sphere_plane_cylinder(s[0]->sphere(), f[0]->plane(), cyl->R, p);
   const double r = m_walls.empty() ? 1.0 : m_walls[0].R;
   if (q && (*q - p).norm() < 1e-9 * r) p = *q;
 }
@@ -638,10 +648,12 @@ DropResult Depositor::drop(double x, double y, double radius) {
     Support hit;
     bool has_hit = false;
     if (path.kind == Path::Kind::Circle) {
-      const double piece = 4.0 * std::asin(std::min(1.0, piece_ball_rel * radius / (2.0 * path.circle.radius)));
+      const double piece =
+          4.0 * std::asin(std::min(1.0, piece_ball_rel * radius / (2.0 * path.circle.radius)));
       for (double s_lo = 0.0;;) {
         const double s_hi = std::min(path.s_end, s_lo + piece);
-        gather(path.at(0.5 * (s_lo + s_hi)), 2.0 * path.circle.radius * std::sin(0.25 * (s_hi - s_lo)), radius);
+        gather(path.at(0.5 * (s_lo + s_hi)),
+               2.0 * path.circle.radius * std::sin(0.25 * (s_hi - s_lo)), radius);
         s = first_event(path, motion, radius, s_hi, hit, has_hit);
         if (s < s_hi || s_hi >= path.s_end) break;
         s_lo = s_hi;
@@ -660,7 +672,8 @@ DropResult Depositor::drop(double x, double y, double radius) {
     stalled = (p - before).norm() <= 1e-14 * radius ? stalled + 1 : 0;
     contacts_at(p);
     // The object that ended the segment touches by definition, whatever round-off says.
-    if (has_hit && std::none_of(m_contacts.begin(), m_contacts.end(), [&](const Object& o) { return o.tag == hit; })) {
+    if (has_hit && std::none_of(m_contacts.begin(), m_contacts.end(),
+                                [&](const Object& o) { return o.tag == hit; })) {
       for (const auto* list : {&m_candidates, &m_walls}) {
         for (const auto& o : *list) {
           if (o.tag == hit) m_contacts.push_back(o);

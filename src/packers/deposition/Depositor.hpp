@@ -30,10 +30,10 @@ struct Support {
 
 /// Where one dropped sphere came to rest.
 struct DropResult {
-  Vec3 centre = Vec3::Zero();        ///< m, in the primary cell of periodic axes
+  Vec3 centre = Vec3::Zero();         ///< m, in the primary cell of periodic axes
   std::array<Support, 8> supports{};  ///< every object it touches at rest
   int support_count = 0;
-  int rolls = 0;                     ///< path segments (fall, roll, groove) it went through
+  int rolls = 0;  ///< path segments (fall, roll, groove) it went through
 };
 
 /// Places spheres one at a time: each falls vertically from above the local top, rolls over
@@ -76,8 +76,10 @@ class Depositor {
     CentrePlane plane() const { return {c, R}; }
     Vec3 normal(const Vec3& p) const {
       switch (kind) {
-        case Kind::Sphere: return (p - c).normalized();
-        case Kind::Plane: return c;
+        case Kind::Sphere:
+          return (p - c).normalized();
+        case Kind::Plane:
+          return c;
         case Kind::Cylinder: {
           const double h = std::sqrt(p.x() * p.x() + p.y() * p.y());
           return h > 0.0 ? Vec3(-p.x() / h, -p.y() / h, 0.0) : Vec3::UnitX();
@@ -87,9 +89,12 @@ class Depositor {
     }
     double gap(const Vec3& p) const {
       switch (kind) {
-        case Kind::Sphere: return (p - c).norm() - R;
-        case Kind::Plane: return c.dot(p) - R;
-        case Kind::Cylinder: return R - std::sqrt(p.x() * p.x() + p.y() * p.y());
+        case Kind::Sphere:
+          return (p - c).norm() - R;
+        case Kind::Plane:
+          return c.dot(p) - R;
+        case Kind::Cylinder:
+          return R - std::sqrt(p.x() * p.x() + p.y() * p.y());
       }
       return std::numeric_limits<double>::infinity();
     }
@@ -103,8 +108,8 @@ class Depositor {
   void contacts_at(const Vec3& p);
   Motion choose(const Vec3& p) const;
   Path make_path(const Motion& motion, const Vec3& p) const;
-  double first_event(const Path& path, const Motion& motion, double radius, double s_hi, Support& hit,
-                     bool& has_hit) const;
+  double first_event(const Path& path, const Motion& motion, double radius, double s_hi,
+                     Support& hit, bool& has_hit) const;
   void polish(Vec3& p) const;
   double local_top(double x, double y, double reach) const;
   std::size_t column_of(int i, int j) const;
@@ -115,7 +120,8 @@ class Depositor {
   double m_r_max;
   std::vector<Vec3> m_x;
   std::vector<double> m_r;
-  std::vector<std::array<double, 4>> m_xr;  // centre and radius together: one cache line per candidate
+  std::vector<std::array<double, 4>>
+      m_xr;  // centre and radius together: one cache line per candidate
 
   // Highest top (z + r) of the spheres whose centre lies in each column: where a fall starts.
   double m_column_edge[2] = {1.0, 1.0};

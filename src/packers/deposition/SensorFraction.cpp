@@ -2,14 +2,14 @@
 // SPDX-License-Identifier: MIT
 #include "packers/deposition/SensorFraction.hpp"
 
-#include "geometry/SphereVolumes.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <vector>
+
+#include "geometry/SphereVolumes.hpp"
 
 namespace beadpack {
 
@@ -33,16 +33,20 @@ SensorFraction sensor_fraction(const Packing& packing, const AnalysisSettings::S
   std::vector<double> top(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), -inf);
   for (std::size_t i = 0; i < packing.size(); ++i) {
     const Vec3& x = packing.x[i];
-    const int ix = std::clamp(static_cast<int>((x.x() - lo.x()) / (hi.x() - lo.x()) * nx), 0, nx - 1);
-    const int iy = std::clamp(static_cast<int>((x.y() - lo.y()) / (hi.y() - lo.y()) * ny), 0, ny - 1);
-    double& t = top[static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(ix)];
+    const int ix =
+        std::clamp(static_cast<int>((x.x() - lo.x()) / (hi.x() - lo.x()) * nx), 0, nx - 1);
+    const int iy =
+        std::clamp(static_cast<int>((x.y() - lo.y()) / (hi.y() - lo.y()) * ny), 0, ny - 1);
+    double& t = top[static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx) +
+                    static_cast<std::size_t>(ix)];
     t = std::max(t, x.z() + packing.r[i]);
   }
   double sum = 0.0;
   int used = 0;
   for (int iy = 0; iy < ny; ++iy) {
     for (int ix = 0; ix < nx; ++ix) {
-      const double t = top[static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(ix)];
+      const double t = top[static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx) +
+                           static_cast<std::size_t>(ix)];
       if (!std::isfinite(t)) continue;
       if (c.is_cylinder()) {
         // Only columns wholly inside the vessel: the wall rim is lower.

@@ -14,11 +14,11 @@ namespace beadpack {
 /// the highest sphere top in each. Each sphere's volume inside the region is exact
 /// (geometry/SphereVolumes).
 struct SensorFraction {
-  double phi = 0.0;        ///< packing fraction in the sensor region
-  double z_lo = 0.0;       ///< region bottom, m
-  double z_hi = 0.0;       ///< region top, m
-  double bed_top = 0.0;    ///< mean column top, m
-  bool global = false;     ///< the bed was too thin for a sensor: solid over vessel volume to bed_top
+  double phi = 0.0;      ///< packing fraction in the sensor region
+  double z_lo = 0.0;     ///< region bottom, m
+  double z_hi = 0.0;     ///< region top, m
+  double bed_top = 0.0;  ///< mean column top, m
+  bool global = false;   ///< the bed was too thin for a sensor: solid over vessel volume to bed_top
 };
 
 SensorFraction sensor_fraction(const Packing& packing, const AnalysisSettings::SensorInset& inset);

@@ -39,7 +39,8 @@ TEST_CASE("the sensor fraction of a simple cubic lattice is pi/6", "[deposition]
   p.species_names = {"L"};
   for (int k = 0; k < 20; ++k)
     for (int j = 0; j < 10; ++j)
-      for (int i = 0; i < 10; ++i) p.add(Vec3((i + 0.5) * d, (j + 0.5) * d, (k + 0.5) * d), 0.5 * d, 0);
+      for (int i = 0; i < 10; ++i)
+        p.add(Vec3((i + 0.5) * d, (j + 0.5) * d, (k + 0.5) * d), 0.5 * d, 0);
   AnalysisSettings::SensorInset inset;
   inset.wall = 1.0;
   inset.base = 2.0;
@@ -64,15 +65,18 @@ TEST_CASE("deposition refuses scenes it cannot pack, naming the key", "[depositi
   REQUIRE_THROWS_WITH(run_deposition(s, 1, quiet), Catch::Contains("container.diameter"));
 }
 
-TEST_CASE("a sphere that needs more roll steps than max_rolls is an error naming it", "[deposition]") {
+TEST_CASE("a sphere that needs more roll steps than max_rolls is an error naming it",
+          "[deposition]") {
   SilentProgress quiet;
   Scene s = mono_box(200, Vec3(0.01, 0.01, 0.05), {true, true, false});
   s.deposition.max_rolls = 2;  // fall + one roll: the first sphere to land on two others fails
   REQUIRE_THROWS_AS(run_deposition(s, 1, quiet), RunError);
-  REQUIRE_THROWS_WITH(run_deposition(s, 1, quiet), Catch::Contains("max_rolls = 2") && Catch::Contains("sphere"));
+  REQUIRE_THROWS_WITH(run_deposition(s, 1, quiet),
+                      Catch::Contains("max_rolls = 2") && Catch::Contains("sphere"));
 }
 
-TEST_CASE("a binary polydisperse pour into a cylinder: inside, no overlap, all supported", "[deposition]") {
+TEST_CASE("a binary polydisperse pour into a cylinder: inside, no overlap, all supported",
+          "[deposition]") {
   // The paper's bead sizes (L 2.0–2.5 mm, S 0.5–1.0 mm, 25 vol% S) in a 15 mm cylinder, 3000
   // beads: a bed that reaches the wall everywhere, where the curved-wall geometry is used.
   SilentProgress quiet;

@@ -35,13 +35,15 @@ Depositor three_spheres(double a, Vec3& centroid) {
 
 }  // namespace
 
-TEST_CASE("a sphere dropped on three touching spheres rests at the tetrahedron apex", "[deposition]") {
+TEST_CASE("a sphere dropped on three touching spheres rests at the tetrahedron apex",
+          "[deposition]") {
   const double a = 1e-3;
   Vec3 g;
   Depositor dep = three_spheres(a, g);
   // Exactly over the hollow (meets all three at once), and off-centre: over sphere 1 near
   // its top (rolls over it into a groove, then down the groove into the hollow).
-  for (const Vec3& start : std::array<Vec3, 3>{g, g + Vec3(-0.6 * a, -0.3 * a, 0), g + Vec3(0.2 * a, 0.25 * a, 0)}) {
+  for (const Vec3& start :
+       std::array<Vec3, 3>{g, g + Vec3(-0.6 * a, -0.3 * a, 0), g + Vec3(0.2 * a, 0.25 * a, 0)}) {
     const DropResult r = dep.drop(start.x(), start.y(), a);
     // Regular tetrahedron of edge 2a: apex 2a·sqrt(2/3) above the centres.
     CHECK_THAT(r.centre.z(), WithinAbs(a + 2 * a * std::sqrt(2.0 / 3.0), tol::round_off * a));
@@ -52,7 +54,8 @@ TEST_CASE("a sphere dropped on three touching spheres rests at the tetrahedron a
   }
 }
 
-TEST_CASE("a sphere dropped off-centre on a single sphere rolls off it onto the base", "[deposition]") {
+TEST_CASE("a sphere dropped off-centre on a single sphere rolls off it onto the base",
+          "[deposition]") {
   const double a = 1.0;
   Depositor dep(Container::box(Vec3(10, 10, 10)), a, a, 3, 100);
   dep.add(Vec3(5, 5, 1), a);
@@ -82,7 +85,8 @@ TEST_CASE("a drop exactly over the top of a sphere still comes to rest", "[depos
   CHECK(has(r, base));
 }
 
-TEST_CASE("a sphere on two spheres against a flat wall, dropped over the groove and beside it", "[deposition]") {
+TEST_CASE("a sphere on two spheres against a flat wall, dropped over the groove and beside it",
+          "[deposition]") {
   // Two spheres of radius a at x = b, y = 5 ± Δ/2 on the base; the wall x = 0. The groove
   // circle (plane y = 5, centre (b, a), radius ρ = sqrt(4a² − Δ²/4)) meets the wall's centre
   // plane x = a at z = a + sqrt(ρ² − (b − a)²). The wall carries f_w = f (b − a)/a > 0: stable.
@@ -92,7 +96,8 @@ TEST_CASE("a sphere on two spheres against a flat wall, dropped over the groove 
   Depositor dep(Container::box(Vec3(10, 10, 10)), a, a, 3, 100);
   dep.add(Vec3(b, 5 - delta / 2, a), a);
   dep.add(Vec3(b, 5 + delta / 2, a), a);
-  for (const double y : {5.0, 5.3}) {  // exactly over the groove (meets both at once), and beside it
+  for (const double y :
+       {5.0, 5.3}) {  // exactly over the groove (meets both at once), and beside it
     const DropResult r = dep.drop(1.2, y, a);
     CHECK_THAT(r.centre.x(), WithinAbs(a, tol::round_off));
     CHECK_THAT(r.centre.y(), WithinAbs(5.0, tol::geometry));
@@ -102,7 +107,8 @@ TEST_CASE("a sphere on two spheres against a flat wall, dropped over the groove 
   }
 }
 
-TEST_CASE("a sphere ends in the corner of the base and the cylinder wall beside a sphere", "[deposition]") {
+TEST_CASE("a sphere ends in the corner of the base and the cylinder wall beside a sphere",
+          "[deposition]") {
   // Vessel radius 10, mover radius 1 (centre cylinder W = 9); a sphere of radius 0.5 at
   // (8, 0, 0.5). Dropped over it, the mover rolls out to the wall, slides down the groove of
   // the sphere and the wall, and stops on the base where |p_xy| = 9, |p_xy − (8, 0)| = sqrt(2).

@@ -56,7 +56,8 @@ TEST_CASE("a falling centre meets a sphere at its upper root", "[geometry][rest]
   CHECK_FALSE(drop_height(3.5, 2, a));
 }
 
-TEST_CASE("a sphere on three equal touching spheres sits at the tetrahedron height", "[geometry][rest]") {
+TEST_CASE("a sphere on three equal touching spheres sits at the tetrahedron height",
+          "[geometry][rest]") {
   // Equal spheres of radius a on the base, centres an equilateral triangle of side 2a; the
   // sphere on top is the apex of a regular tetrahedron of edge 2a: height 2a·sqrt(2/3).
   const double a = 1.1e-3;
@@ -94,21 +95,24 @@ TEST_CASE("a sphere on one sphere in the corner of the base and a flat wall", "[
   // Support radius 0.5 at (2, 0, 0.5); mover radius 1 touches the base (z = 1) and the wall
   // x = 0 (x = 1): the centre distance 1.5 gives (y)² = 1.5² − (2 − 1)² − (1 − 0.5)² = 1.
   const CentreSphere s{Vec3(2, 0, 0.5), 1.5};
-  const auto p = rest_on_sphere_and_two_planes(s, {Vec3::UnitX(), 1.0}, {Vec3::UnitZ(), 1.0}, Vec3(1, 0.9, 1));
+  const auto p =
+      rest_on_sphere_and_two_planes(s, {Vec3::UnitX(), 1.0}, {Vec3::UnitZ(), 1.0}, Vec3(1, 0.9, 1));
   REQUIRE(p);
   CHECK_THAT(p->x(), WithinAbs(1.0, tol::round_off));
   CHECK_THAT(p->y(), WithinAbs(1.0, tol::round_off));
   CHECK_THAT(p->z(), WithinAbs(1.0, tol::round_off));
 }
 
-TEST_CASE("a sphere on one sphere in the corner of the base and the cylinder wall", "[geometry][rest]") {
+TEST_CASE("a sphere on one sphere in the corner of the base and the cylinder wall",
+          "[geometry][rest]") {
   // Vessel radius 10, mover radius 1 (W = 9, base plane z = 1); support radius 0.5 at
   // (8, 0, 0.5): the centre lies on the circles |p_xy| = 9 and |p_xy − (8, 0)| = sqrt(1.5² − 0.5²).
   const double W = 9.0;
   const double d2 = 1.5 * 1.5 - 0.5 * 0.5;
   const double x = (W * W - d2 + 64.0) / 16.0;
   const double y = std::sqrt(W * W - x * x);
-  const auto p = rest_on_sphere_plane_cylinder({Vec3(8, 0, 0.5), 1.5}, {Vec3::UnitZ(), 1.0}, W, Vec3(9, 1, 1));
+  const auto p =
+      rest_on_sphere_plane_cylinder({Vec3(8, 0, 0.5), 1.5}, {Vec3::UnitZ(), 1.0}, W, Vec3(9, 1, 1));
   REQUIRE(p);
   CHECK_THAT(p->x(), WithinAbs(x, tol::geometry));
   CHECK_THAT(p->y(), WithinAbs(y, tol::geometry));
@@ -140,7 +144,8 @@ TEST_CASE("circle meets cylinder finds two roots that are close together", "[geo
   const int n = circle_meets_cylinder(*c, 5.0, phi);
   REQUIRE(n == 2);
   for (int k = 0; k < n; ++k) {
-    CHECK_THAT(off_cylinder(c->at(phi[static_cast<std::size_t>(k)]), 5.0), WithinAbs(0.0, tol::round_off * 5));
+    CHECK_THAT(off_cylinder(c->at(phi[static_cast<std::size_t>(k)]), 5.0),
+               WithinAbs(0.0, tol::round_off * 5));
   }
   // And the plane, as a check of the flat-wall form.
   std::array<double, 2> q{};

@@ -2,11 +2,10 @@
 // SPDX-License-Identifier: MIT
 // Whole drop-and-roll packings against published figures and invariants. Visscher &
 // Bolsterli, Nature 239 (1972) 504 (doi:10.1038/239504a0): monodisperse bulk fraction 0.582.
+#include <Eigen/Dense>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
-
-#include <Eigen/Dense>
 
 #include "core/Invariants.hpp"
 #include "packers/deposition/Deposition.hpp"
@@ -22,7 +21,8 @@ constexpr double d_large = 1.0e-3;  // m
 Scene box_scene(std::size_t count, double side, double small_fraction) {
   Scene s;
   s.name = "deposition-validation";
-  s.container = Container::box(Vec3(side * d_large, side * d_large, 200 * d_large), {true, true, false});
+  s.container =
+      Container::box(Vec3(side * d_large, side * d_large, 200 * d_large), {true, true, false});
   s.species.push_back({"L", 1000.0, SizeDistribution::fixed(d_large)});
   if (small_fraction > 0.0) {
     s.species.push_back({"S", 1000.0, SizeDistribution::fixed(d_large / 3.0)});
@@ -63,8 +63,9 @@ double bulk_fraction(const Packing& p, double base_inset, double top_inset) {
 
 }  // namespace
 
-TEST_CASE("monodisperse drop and roll: bulk fraction 0.58 ± 0.01, every sphere supported, no overlap",
-          "[deposition][validation]") {
+TEST_CASE(
+    "monodisperse drop and roll: bulk fraction 0.58 ± 0.01, every sphere supported, no overlap",
+    "[deposition][validation]") {
   // N = 20000 spheres of d = 1 mm in a 20 d × 20 d periodic box (bed ≈ 45 d); seeds 1 and 2.
   // The band 0.58 ± 0.01 is the issue's: Visscher & Bolsterli report 0.582, a public
   // drop-and-roll code measured 0.580–0.581; the statistical error of one 20 d × 20 d × 35 d
@@ -76,13 +77,16 @@ TEST_CASE("monodisperse drop and roll: bulk fraction 0.58 ± 0.01, every sphere 
     const Packing& p = run.packing;
     REQUIRE(p.size() == 20000);
     REQUIRE(packing_problems(p).empty());
-      // Sensor: 5 d above the base (the base orders the first layers) and 5 d below the top.
+    // Sensor: 5 d above the base (the base orders the first layers) and 5 d below the top.
     const double phi = bulk_fraction(p, 5 * d_large, 5 * d_large);
-    INFO("seed " << seed << ": bulk phi " << phi << ", run's own (sensor) " << run.info.packing_fraction);
-    WARN("seed " << seed << ": bulk phi " << phi << ", run's own (sensor) " << run.info.packing_fraction);
+    INFO("seed " << seed << ": bulk phi " << phi << ", run's own (sensor) "
+                 << run.info.packing_fraction);
+    WARN("seed " << seed << ": bulk phi " << phi << ", run's own (sensor) "
+                 << run.info.packing_fraction);
     CHECK(phi > 0.57);
     CHECK(phi < 0.59);
-    CHECK_THAT(run.info.packing_fraction, Catch::Matchers::WithinAbs(phi, 0.01));  // the run's own sensor
+    CHECK_THAT(run.info.packing_fraction,
+               Catch::Matchers::WithinAbs(phi, 0.01));  // the run's own sensor
     // Overlaps: round-off only (the positions are closed-form contact points).
     CHECK(find_overlaps(p, tol::hard_overlap_rel).empty());
     CHECK(run.info.max_overlap_rel <= tol::hard_overlap_rel);
@@ -106,7 +110,8 @@ TEST_CASE("every sphere off the base rests on at least three supports holding it
   // of supports (Visscher & Bolsterli's rest rule).
   SilentProgress quiet;
   Scene scene = box_scene(3000, 10.0, 0.0);
-  scene.container = Container::box(Vec3(10 * d_large, 10 * d_large, 100 * d_large), {true, false, false});
+  scene.container =
+      Container::box(Vec3(10 * d_large, 10 * d_large, 100 * d_large), {true, false, false});
   const RunResult run = run_deposition(scene, 7, quiet);
   const Packing& p = run.packing;
   std::size_t off_base = 0;
@@ -149,7 +154,8 @@ TEST_CASE("same seed, same packing; another seed, another packing", "[deposition
   CHECK_FALSE(a.packing == c.packing);
 }
 
-TEST_CASE("binary 1:3 with 25 vol% small packs denser than monodisperse", "[deposition][validation]") {
+TEST_CASE("binary 1:3 with 25 vol% small packs denser than monodisperse",
+          "[deposition][validation]") {
   // Size ratio 3, 25 % of the solid volume small (a public drop-and-roll code gives ≈ 0.645
   // in a vessel; monodisperse 0.58). Seed 3. Monodisperse: N = 20000 in 20 d × 20 d (bed
   // ≈ 45 d). Binary: 25 vol% small at size ratio 3 is 9 small per large by number; N = 50000
