@@ -148,8 +148,8 @@ struct RollingModelA {
     const double torque = p.mu_r * r_eff * std::max(normal_force, 0.0);
     // The torque changes ω_i − ω_j by torque · dt · (1/I_i + 1/I_j) per step: never more than
     // the spin itself, so the resistance stops a rolling sphere instead of reversing it.
-    const double cap = w / (dt * inv_inertia_sum);
-    return w_roll * (-std::min(torque, cap) / w);
+    const double step_change = torque * dt * inv_inertia_sum;
+    return step_change < w ? w_roll * (-torque / w) : w_roll * (-1.0 / (dt * inv_inertia_sum));
   }
 };
 

@@ -100,7 +100,7 @@ struct Kernel {
           }
           touching[p] = 1;
           const double dist = std::sqrt(dist2);
-          const Vec3 nrm = d / dist;
+          const Vec3 nrm = d * (1.0 / dist);
           const Vec3 v_rel = v[i] - v[j] + (ri * w[i] + r[j] * w[j]).cross(nrm);
           const double rate = v_rel.dot(nrm);
           const ContactGeometry geo{rsum - dist, rate, 1.0 / (inv_m[i] + inv_m[j]), ri * r[j] / rsum};
