@@ -53,7 +53,11 @@ double potential(const Material& m, const ContactModel& model, const std::vector
 double drift_over(const Material& m, long steps) {
   const ContactModel model = make_contact_model(m);
   const double mass = test::sphere_mass(density, radius);
-  const double dt = 0.02 * contact_duration(model, 0.5 * mass, 0.5 * radius, 1.0);
+  // The linear force has a kink at δ = 0 (Hertz's is C¹ there): each contact onset inside a
+  // step costs O((ω dt)²) of the pair's energy, with random sign; at dt = t_c/50 that sums to
+  // ~1e-4 over the ~1e4 onsets of this test, so the linear law is run at t_c/100.
+  const double factor = m.normal_model == Material::NormalModel::Linear ? 0.01 : 0.02;
+  const double dt = factor * contact_duration(model, 0.5 * mass, 0.5 * radius, 1.0);
   dem::SolverConfig c = test::contact_config(m, radius, dt, Vec3(0, 0, -g));
   c.container = Container::box(box);
   DemSolver solver(c);
