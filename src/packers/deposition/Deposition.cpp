@@ -62,13 +62,13 @@ void validate(const Scene& scene, double d_max) {
 
 // Independent check of a rest: every listed support touches the sphere in the final packing
 // and its weight lies in the cone of their contact normals (the base alone holds a sphere).
-bool is_supported(const Vec3& p, double r, const DropResult& rest, const Depositor& dep,
-                  const Container& container) {
+bool is_supported(const Vec3& p, double r, const Support* supports, std::size_t count,
+                  const Depositor& dep, const Container& container) {
   std::array<Vec3, 8> n{};
   int m = 0;
   const double tol = 1e-8 * r;
-  for (int k = 0; k < rest.support_count; ++k) {
-    const Support& s = rest.supports[static_cast<std::size_t>(k)];
+  for (std::size_t k = 0; k < count && k < n.size(); ++k) {
+    const Support& s = supports[k];
     Vec3 normal;
     double gap = 0.0;
     if (s.kind == Support::Kind::Base) {
@@ -147,8 +147,12 @@ RunResult run_deposition(const Scene& scene, std::uint64_t seed, Progress& progr
   packing.container = container;
   for (const auto& s : scene.species) packing.species_names.push_back(s.name);
   packing.reserve(pop.size());
-  std::vector<DropResult> rests;
-  rests.reserve(pop.size());
+  // Each rest's supports, kept compactly for the final check (CSR: begin offsets).
+  std::vector<Support> supports;
+  std::vector<std::size_t> supports_begin;
+  supports.reserve(3 * pop.size());
+  supports_begin.reserve(pop.size() + 1);
+  supports_begin.push_back(0);
 
   auto last_report = t_start;
   std::int64_t supports_total = 0;
@@ -163,7 +167,9 @@ RunResult run_deposition(const Scene& scene, std::uint64_t seed, Progress& progr
     dep.add(best->centre, r);
     packing.add(best->centre, r, pop.species[i]);
     supports_total += best->support_count;
-    rests.push_back(*best);
+    supports.insert(supports.end(), best->supports.begin(),
+                    best->supports.begin() + best->support_count);
+    supports_begin.push_back(supports.size());
     if ((i & 1023) == 0) {
       const auto now = std::chrono::steady_clock::now();
       if (now - last_report > std::chrono::milliseconds(250)) {
@@ -188,7 +194,10 @@ RunResult run_deposition(const Scene& scene, std::uint64_t seed, Progress& progr
 
   std::int64_t unstable = 0;
   for (std::size_t i = 0; i < packing.size(); ++i) {
-    if (!is_supported(packing.x[i], packing.r[i], rests[i], dep, container)) ++unstable;
+    if (!is_supported(packing.x[i], packing.r[i], supports.data() + supports_begin[i],
+                      supports_begin[i + 1] - supports_begin[i], dep, container)) {
+      ++unstable;
+    }
   }
   const SensorFraction sensor = sensor_fraction(packing, scene.analysis.sensor_inset);
 
