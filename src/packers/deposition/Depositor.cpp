@@ -603,7 +603,18 @@ DropResult Depositor::drop(double x, double y, double radius) {
   m_contacts.clear();
   fall(p, radius);
   contacts_at(p);
-  DropResult result;
+  const auto rest = [&](int rolls) {
+    polish(p);
+    DropResult result;
+    result.centre = m_grid.domain().wrap(p);
+    result.rolls = rolls;
+    for (const auto& o : m_contacts) {
+      if (result.support_count < static_cast<int>(result.supports.size())) {
+        result.supports[static_cast<std::size_t>(result.support_count++)] = o.tag;
+      }
+    }
+    return result;
+  };
   int stalled = 0;  // consecutive segments that did not move the sphere
   for (int roll = 1; roll <= m_max_rolls; ++roll) {
     // A state that round-off keeps from resolving (a support whose force is zero to 1e-10 at
@@ -616,29 +627,13 @@ DropResult Depositor::drop(double x, double y, double radius) {
       continue;
     }
     if (motion.kind == Motion::Kind::Rest) {
-      polish(p);
-      result.centre = m_grid.domain().wrap(p);
-      result.rolls = roll;
-      for (const auto& o : m_contacts) {
-        if (result.support_count < static_cast<int>(result.supports.size())) {
-          result.supports[static_cast<std::size_t>(result.support_count++)] = o.tag;
-        }
-      }
-      return result;
+      return rest(roll);
     }
     const Path path = make_path(motion, p);
     if (path.s_end <= 0.0) {
       // The bottom of a groove (a two-support equilibrium only a vessel barely wider than a
       // sphere allows): nowhere further down.
-      polish(p);
-      result.centre = m_grid.domain().wrap(p);
-      result.rolls = roll;
-      for (const auto& o : m_contacts) {
-        if (result.support_count < static_cast<int>(result.supports.size())) {
-          result.supports[static_cast<std::size_t>(result.support_count++)] = o.tag;
-        }
-      }
-      return result;
+      return rest(roll);
     }
     // New contacts are looked for among the spheres near the segment (the supports are among
     // them: the whole segment lies on their centre surfaces, inside the ball). Most segments
