@@ -1,11 +1,115 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
+// `beadpack bench ls`: the Lubachevsky–Stillinger packer from a random start at φ = 0.3 to
+// jamming, periodic box, default growth rate, for N = 10^3, 10^4, 10^5 monodisperse and the
+// 1:3 binary mixture with 25 vol% small (issue 5: ≥ 2.6e6 collisions/s mono, ≥ 1.3e6/s
+// binary on one core, and collisions/s at 10^5 within 2× of 10^3). --quick: 10^3 only;
+// --scene FILE: those scenes instead.
+//
+// Wall and CPU seconds are both shown: the machine is shared, so CPU seconds are the
+// steadier figure; collisions/s is given for both.
+#include <chrono>
+#include <ctime>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <variant>
+#include <vector>
+
 #include "app/Bench.hpp"
-#include "core/Errors.hpp"
+#include "io/AtomicFile.hpp"
+#include "packers/ls/Ls.hpp"
+#include "scene/SceneFile.hpp"
 
 namespace beadpack::app {
 
-// Placeholder until the ls benchmark lands with its issue.
-int bench_ls(const BenchOptions&) { throw InputError("'beadpack bench ls' is not built yet"); }
+namespace {
+
+struct Case {
+  std::string name;
+  Scene scene;
+};
+
+Scene periodic_scene(std::size_t count, bool binary) {
+  Scene s;
+  s.name = binary ? "ls-bench-binary-1to3" : "ls-bench-mono";
+  s.container = Container::box(Vec3(0.1, 0.1, 0.1), {true, true, true});
+  if (binary) {
+    s.species = {{"L", 1660.0, SizeDistribution::fixed(3.0e-3)}, {"S", 1660.0, SizeDistribution::fixed(1.0e-3)}};
+    s.composition.volume_fractions = {0.75, 0.25};
+  } else {
+    s.species = {{"A", 1660.0, SizeDistribution::fixed(2.0e-3)}};
+    s.composition.volume_fractions = {1.0};
+  }
+  s.composition.count = count;
+  s.ls.boundary = LsSettings::Boundary::Periodic;
+  return s;
+}
+
+double figure(const RunInfo& info, const char* key) {
+  const FigureValue* v = info.find(key);
+  if (v == nullptr) return 0.0;
+  if (const auto* d = std::get_if<double>(v)) return *d;
+  if (const auto* i = std::get_if<std::int64_t>(v)) return static_cast<double>(*i);
+  return 0.0;
+}
+
+}  // namespace
+
+int bench_ls(const BenchOptions& options) {
+  std::vector<Case> cases;
+  if (!options.scenes.empty()) {
+    for (const auto& file : options.scenes) cases.push_back({file, load_scene(file)});
+  } else {
+    const std::vector<std::size_t> sizes =
+        options.quick ? std::vector<std::size_t>{1000} : std::vector<std::size_t>{1000, 10000, 100000};
+    for (bool binary : {false, true}) {
+      for (std::size_t n : sizes) {
+        cases.push_back({std::string(binary ? "binary 1:3" : "mono") + " N=" + std::to_string(n),
+                         periodic_scene(n, binary)});
+      }
+    }
+  }
+
+  std::cout << "ls: random start at phi 0.3 to jamming, growth rate " << LsSettings{}.growth_rate
+            << ", 1 thread\n";
+  std::cout << std::left << std::setw(22) << "case" << std::right << std::setw(11) << "collisions"
+            << std::setw(9) << "wall s" << std::setw(9) << "cpu s" << std::setw(12) << "coll/s cpu"
+            << std::setw(12) << "coll/s wall" << std::setw(12) << "events/s" << std::setw(9) << "phi"
+            << std::setw(10) << "p" << "\n";
+  nlohmann::json out = nlohmann::json::array();
+  SilentProgress progress;
+  for (const Case& c : cases) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    const std::clock_t cpu0 = std::clock();
+    const RunResult run = run_ls(c.scene, 1, progress);
+    const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const double collisions = figure(run.info, "collisions");
+    const double events = figure(run.info, "events");
+    std::cout << std::left << std::setw(22) << c.name << std::right << std::setw(11) << std::setprecision(4)
+              << collisions << std::fixed << std::setprecision(2) << std::setw(9) << wall << std::setw(9) << cpu
+              << std::defaultfloat << std::setprecision(3) << std::setw(12) << collisions / cpu << std::setw(12)
+              << collisions / wall << std::setw(12) << events / cpu << std::setprecision(4) << std::setw(9)
+              << run.info.packing_fraction << std::setprecision(3) << std::setw(10)
+              << figure(run.info, "final_pressure") << "\n";
+    out.push_back({{"case", c.name},
+                   {"particles", run.packing.size()},
+                   {"collisions", collisions},
+                   {"events", events},
+                   {"wall_s", wall},
+                   {"cpu_s", cpu},
+                   {"collisions_per_cpu_s", collisions / cpu},
+                   {"collisions_per_wall_s", collisions / wall},
+                   {"events_per_cpu_s", events / cpu},
+                   {"packing_fraction", run.info.packing_fraction},
+                   {"final_pressure", figure(run.info, "final_pressure")},
+                   {"mean_neighbours", figure(run.info, "mean_neighbours")}});
+  }
+  std::cout << "targets: >= 2.6e6 collisions/s mono, >= 1.3e6/s binary (one core); N=1e5 within 2x of N=1e3\n";
+  if (!options.out.empty()) write_file_atomic(options.out, out.dump(2) + "\n");
+  return 0;
+}
 
 }  // namespace beadpack::app

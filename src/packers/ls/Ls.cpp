@@ -29,6 +29,7 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <optional>
 
 #include "core/Errors.hpp"
 #include "core/Invariants.hpp"
@@ -260,6 +261,38 @@ Setup setup_from_packing(const Scene& scene, const Packing& start) {
   return setup;
 }
 
+/// Spreads the low 10 bits of `v` to every third bit (Morton code).
+std::uint32_t spread_bits(std::uint32_t v) {
+  v &= 0x3ffu;
+  v = (v | (v << 16)) & 0x030000ffu;
+  v = (v | (v << 8)) & 0x0300f00fu;
+  v = (v | (v << 4)) & 0x030c30c3u;
+  v = (v | (v << 2)) & 0x09249249u;
+  return v;
+}
+
+/// The spheres in Morton (Z-curve) order of unit cells: neighbours then sit close in memory,
+/// which keeps the event loop in cache at 10^5 spheres. order[k] is the sphere stored at k.
+std::vector<std::size_t> spatial_order(const LsState& state) {
+  const std::size_t n = state.particles.size();
+  std::vector<std::uint32_t> key(n);
+  const Vec3 lower = state.bounds.lower;
+  const Vec3 length = state.bounds.length();
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t code = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double cells = std::min(1023.0, std::max(1.0, std::floor(length[a])));
+      const double u = std::clamp((state.particles[i].x[a] - lower[a]) / length[a], 0.0, 1.0);
+      code |= spread_bits(static_cast<std::uint32_t>(u * cells)) << a;
+    }
+    key[i] = code;
+  }
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+  return order;
+}
+
 const char* stop_name(LsStop stop) {
   switch (stop) {
     case LsStop::Pressure:
@@ -290,7 +323,7 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, con
     double solid = 0.0;
     for (const auto& p : state.particles) solid += std::numbers::pi / 6.0 * p.a * p.a * p.a;
     const double s_max = std::cbrt(state.bounds.volume() / solid);  // φ = 1
-    const double reach = 4.0 * (1.0 + LsControl{}.neighbourhood_margin) * 0.5 * amax * s_max;
+    const double reach = 4.0 * (1.0 + LsControl{}.neighbourhood_margin) * 0.5 * amax * s_max;  // ≥ 2 (R_i + R_j)
     if (state.bounds.length().minCoeff() < reach) {
       throw InputError("ls.boundary = periodic: " + std::to_string(n) +
                        " beads make a box too small for the largest bead; raise composition.count");
@@ -315,24 +348,55 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, con
   const double lambda = std::sqrt(state.kinetic_target / kinetic);
   for (auto& p : state.particles) p.v *= lambda;
   state.growth_rate = scene.ls.growth_rate;
+  std::vector<std::size_t> order(n);  // order[k]: the sphere (population index) stored at k
+  std::iota(order.begin(), order.end(), 0);
+  auto sort_spatially = [&order](LsState& s) {
+    const std::vector<std::size_t> by_cell = spatial_order(s);
+    std::vector<LsParticle> particles(s.particles.size());
+    std::vector<std::size_t> composed(order.size());
+    for (std::size_t k = 0; k < by_cell.size(); ++k) {
+      particles[k] = s.particles[by_cell[k]];
+      composed[k] = order[by_cell[k]];
+    }
+    s.particles.swap(particles);
+    if (!s.neighbourhoods.empty()) {
+      std::vector<LsNeighbourhood> hoods(s.neighbourhoods.size());
+      for (std::size_t k = 0; k < by_cell.size(); ++k) hoods[k] = s.neighbourhoods[by_cell[k]];
+      s.neighbourhoods.swap(hoods);
+    }
+    order.swap(composed);
+  };
+  sort_spatially(state);
 
   LsControl control;
   control.max_pressure = scene.ls.max_pressure;
   control.max_collision_rate = scene.ls.max_collision_rate;
-  LsEngine engine(std::move(state), control);
+  std::optional<LsEngine> engine;
+  engine.emplace(std::move(state), control);
 
-  // Events in chunks; progress at most four times per wall second.
+  // Events in chunks; progress at most four times per wall second. While the fluid still
+  // flows, the spheres are re-sorted along the Z-curve every 0.05 of φ (a new engine from the
+  // plain-data state), so that neighbours stay close in memory as they diffuse.
   constexpr std::int64_t chunk = 1 << 16;
+  constexpr double resort_step = 0.05;
+  double next_sort = engine->packing_fraction() + resort_step;
   auto last_report = t0;
   LsStop stop = LsStop::EventLimit;
-  while ((stop = engine.run(chunk)) == LsStop::EventLimit) {
+  while ((stop = engine->run(chunk)) == LsStop::EventLimit) {
+    const double phi = engine->packing_fraction();
+    if (phi >= next_sort && n >= 4096) {
+      LsState s = engine->snapshot();
+      sort_spatially(s);
+      engine.emplace(std::move(s), control);
+      next_sort = phi + resort_step;
+    }
     const auto now = Clock::now();
     if (now - last_report > std::chrono::milliseconds(250)) {
       last_report = now;
       const double wall = std::chrono::duration<double>(now - t0).count();
       ProgressState ps;
       ps.phase = "compressing";
-      ps.done = static_cast<double>(engine.state().events);
+      ps.done = static_cast<double>(engine->state().events);
       ps.unit = "events";
       ps.simulated_time = -1;
       ps.rate = ps.done / std::max(wall, 1e-9);
@@ -342,7 +406,7 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, con
   }
   progress.finish();
 
-  const LsState final_state = engine.snapshot();
+  const LsState final_state = engine->snapshot();
   const double s_final = final_state.scale_at(final_state.time);
 
   RunResult result;
@@ -362,8 +426,10 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, con
   const Vec3 lower = final_state.bounds.lower;
   const Vec3 length = final_state.bounds.length();
   double diameter_sum = 0.0;
+  std::vector<std::size_t> slot(n);  // where sphere i (in population order) is stored
+  for (std::size_t k = 0; k < n; ++k) slot[order[k]] = k;
   for (std::size_t i = 0; i < n; ++i) {
-    const LsParticle& p = final_state.particles[i];
+    const LsParticle& p = final_state.particles[slot[i]];
     Vec3 x = p.x;
     for (int ax = 0; ax < 3; ++ax) {
       const auto ua = static_cast<std::size_t>(ax);
@@ -379,7 +445,7 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, con
   RunInfo& info = result.info;
   info.method = "ls";
   info.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  info.packing_fraction = engine.packing_fraction();
+  info.packing_fraction = engine->packing_fraction();
   info.max_overlap_rel = max_overlap_rel(out);
   info.particles_lost = 0;
   info.set("events", static_cast<std::int64_t>(final_state.events));
@@ -398,7 +464,7 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, con
   info.set("simulated_time", final_state.elapsed + final_state.time);
   info.set("rescales", static_cast<std::int64_t>(final_state.rescales));
   info.set("stale_events", static_cast<std::int64_t>(final_state.stale));
-  info.set("mean_neighbours", engine.mean_neighbours());
+  info.set("mean_neighbours", engine->mean_neighbours());
   return result;
 }
 

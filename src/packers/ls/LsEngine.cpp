@@ -66,6 +66,8 @@ LsEngine::LsEngine(LsState state, const LsControl& control) : m_s(std::move(stat
     m_walls.push_back({false, a, m_s.bounds.upper[a], 1.0});
   }
 
+  m_a_min = n > 0 ? m_s.particles[0].a : 1.0;
+  for (const auto& p : m_s.particles) m_a_min = std::min(m_a_min, p.a);
   if (m_s.neighbourhoods.size() != n) {
     // A fresh start: every sphere at the present, its neighbourhood centred on it.
     m_s.neighbourhoods.resize(n);
@@ -75,7 +77,7 @@ LsEngine::LsEngine(LsState state, const LsControl& control) : m_s(std::move(stat
       LsParticle& p = m_s.particles[i];
       const Vec3 shift = wrap_shift(p.x);
       p.x += shift;
-      m_s.neighbourhoods[i] = {p.x, (1.0 + m_c.neighbourhood_margin) * 0.5 * p.a * s_now};
+      m_s.neighbourhoods[i] = {p.x, neighbourhood_radius(p.a, s_now)};
     }
   }
   m_events.assign(n, {no_collision, no_partner, 0});
@@ -248,7 +250,7 @@ void LsEngine::renew(std::uint32_t i) {
   p.x += wrap_shift(p.x);
   LsNeighbourhood& hood = m_s.neighbourhoods[i];
   hood.centre = p.x;
-  hood.radius = (1.0 + m_c.neighbourhood_margin) * 0.5 * p.a * m_s.scale_at(m_s.time);
+  hood.radius = neighbourhood_radius(p.a, m_s.scale_at(m_s.time));
 
   Vec3 drift = hood.centre - m_grid_centre[i];
   min_image(drift);

@@ -24,9 +24,9 @@ namespace beadpack {
 struct LsControl {
   double max_pressure = 1.0e12;       ///< stop when the reduced pressure p = PV/(NkT) exceeds it
   double max_collision_rate = 1.0e6;  ///< stop when collisions per particle per time unit exceed it
-  /// Neighbourhood radius over sphere radius, minus 1: larger means fewer renewals and
-  /// longer lists.
-  double neighbourhood_margin = 0.3;
+  /// Neighbourhood radius minus sphere radius, over the smallest sphere's radius: larger
+  /// means fewer renewals and longer lists (0.25 measured fastest for mono and 1:3).
+  double neighbourhood_margin = 0.25;
   /// Rescale the velocities to kT = 1 when the kinetic energy has grown by this fraction
   /// (the growth kicks heat the system); ≤ 0: never rescale.
   double rescale_tolerance = 0.05;
@@ -107,6 +107,13 @@ class LsEngine {
       d[a] -= m_length[a] * nearest_integer(d[a] * m_inverse_length[a]);
     }
   }
+  // The margin is absolute (a share of the smallest radius), not proportional to each
+  // sphere: rattling gaps near jamming are the same for large and small spheres, and a
+  // proportional margin would give the large spheres of a 1:3 mixture — which, at equal
+  // masses, collide most — three times thicker shells of neighbours.
+  double neighbourhood_radius(double a, double s) const {
+    return 0.5 * s * (a + m_c.neighbourhood_margin * m_a_min);
+  }
   Vec3 wrap_shift(const Vec3& x) const;
   void advance(std::uint32_t i);
   Event predict(std::uint32_t i) const;
@@ -154,6 +161,7 @@ class LsEngine {
   bool m_all_periodic = false;
   double m_kinetic = 0.0;  // tracked between rescalings
   std::int64_t m_window_target = 1;
+  double m_a_min = 1.0;  // smallest diameter factor
 };
 
 }  // namespace beadpack

@@ -91,7 +91,7 @@ TEST_CASE("ls: a slower growth gives a denser packing", "[ls][validation]") {
 TEST_CASE("ls: binary 1:3 with 25 vol% small packs denser than monodisperse", "[ls][validation]") {
   SilentProgress progress;
   const RunResult mono = run_ls(periodic_scene(1000, 1e-2), 3, progress);
-  const RunResult binary = run_ls(periodic_scene(2000, 1e-2, 0.25), 3, progress);
+  const RunResult binary = run_ls(periodic_scene(1000, 1e-2, 0.25), 3, progress);
   check_hard_packing(mono);
   check_hard_packing(binary);
   INFO("mono " << mono.info.packing_fraction << ", binary " << binary.info.packing_fraction);
