@@ -72,8 +72,13 @@ std::size_t CellGrid::cell_of(const Level& g, const Vec3& x) const {
   for (int a = 0; a < 3; ++a) {
     const auto ua = static_cast<std::size_t>(a);
     int i = static_cast<int>(std::floor((x[a] - m_domain.lower[a]) * g.inverse_edge[ua]));
-    i = m_domain.periodic[ua] ? wrap(i, g.n[ua], a) : std::clamp(i, 0, g.n[ua] - 1);
-    // Round-off at the upper periodic edge can give n; wrap puts it back to 0.
+    if (m_domain.periodic[ua]) {
+      // A position may lie any number of periods away (unwrapped input): full modulo.
+      i %= g.n[ua];
+      if (i < 0) i += g.n[ua];
+    } else {
+      i = std::clamp(i, 0, g.n[ua] - 1);
+    }
     c[ua] = i;
   }
   return (static_cast<std::size_t>(c[2]) * static_cast<std::size_t>(g.n[1]) +

@@ -58,6 +58,11 @@ class CellGrid {
             all[a] = true;
             lo = 0;
             hi = g.n[ua] - 1;
+          } else {
+            // Bring lo into [0, n) so that every index of the range is within one shift.
+            const int periods = (lo >= 0 ? lo : lo - g.n[ua] + 1) / g.n[ua];
+            lo -= periods * g.n[ua];
+            hi -= periods * g.n[ua];
           }
         } else {
           lo = std::clamp(lo, 0, g.n[ua] - 1);
@@ -66,16 +71,18 @@ class CellGrid {
         from[ua] = lo;
         to[ua] = hi;
       }
-      for (int i = from[0]; i <= to[0]; ++i) {
-        const int ci = all[0] ? i : wrap(i, g.n[0], 0);
+      // z outermost, x innermost: cells are laid out x-fastest, so the inner loop walks
+      // neighbouring memory.
+      for (int k = from[2]; k <= to[2]; ++k) {
+        const int ck = all[2] ? k : wrap(k, g.n[2], 2);
         for (int j = from[1]; j <= to[1]; ++j) {
           const int cj = all[1] ? j : wrap(j, g.n[1], 1);
-          for (int k = from[2]; k <= to[2]; ++k) {
-            const int ck = all[2] ? k : wrap(k, g.n[2], 2);
-            const std::size_t cell =
-                (static_cast<std::size_t>(ck) * static_cast<std::size_t>(g.n[1]) +
-                 static_cast<std::size_t>(cj)) * static_cast<std::size_t>(g.n[0]) +
-                static_cast<std::size_t>(ci);
+          const std::size_t row =
+              (static_cast<std::size_t>(ck) * static_cast<std::size_t>(g.n[1]) +
+               static_cast<std::size_t>(cj)) * static_cast<std::size_t>(g.n[0]);
+          for (int i = from[0]; i <= to[0]; ++i) {
+            const int ci = all[0] ? i : wrap(i, g.n[0], 0);
+            const std::size_t cell = row + static_cast<std::size_t>(ci);
             for (std::int32_t id = g.head[cell]; id >= 0; id = m_next[static_cast<std::size_t>(id)]) {
               visit(static_cast<std::uint32_t>(id));
             }
@@ -94,10 +101,12 @@ class CellGrid {
     std::size_t population = 0;
   };
 
+  // Query ranges span less than one period here (wider ones take every cell), so one
+  // compare-and-shift replaces a division.
   int wrap(int index, int n, int axis) const {
     if (!m_domain.periodic[static_cast<std::size_t>(axis)]) return index;
-    index %= n;
-    return index < 0 ? index + n : index;
+    if (index < 0) return index + n;
+    return index >= n ? index - n : index;
   }
   std::size_t cell_of(const Level& g, const Vec3& x) const;
 

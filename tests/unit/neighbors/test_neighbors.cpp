@@ -58,6 +58,18 @@ TEST_CASE("neighbour lists equal brute force, closed and periodic, size ratio 10
     REQUIRE(half.entry_count() == expected.size());  // no duplicates
     REQUIRE(got == expected);
 
+    if (periodic) {
+      // Positions several periods away (unwrapped trajectories) give the same pairs.
+      auto shifted = x;
+      for (std::size_t i = 0; i < shifted.size(); i += 2) {
+        shifted[i].x() += (i % 4 == 0 ? 3.0 : -2.0) * (d.upper.x() - d.lower.x());
+        shifted[i].y() -= 5.0 * (d.upper.y() - d.lower.y());
+      }
+      const auto moved = build_neighbor_list(d, shifted, r, skin, NeighborList::Kind::Half);
+      REQUIRE(moved.neighbors == half.neighbors);
+      REQUIRE(moved.offsets == half.offsets);
+    }
+
     const auto full = build_neighbor_list(d, x, r, skin, NeighborList::Kind::Full);
     REQUIRE(full.entry_count() == 2 * expected.size());
     for (std::uint32_t i = 0; i < x.size(); ++i) {
