@@ -51,7 +51,9 @@ Metrics run_metrics(const nlohmann::json& report, const nlohmann::json* run, boo
     for (const auto& [key, value] : run->items()) {
       if (key == "seed" || key == "scene") continue;
       // Wall and CPU seconds and rates per second depend on the machine and its load.
-      if (!timing && (ends_with(key, "wall_s") || ends_with(key, "cpu_s") || ends_with(key, "_per_s"))) continue;
+      if (!timing &&
+          (ends_with(key, "wall_s") || ends_with(key, "cpu_s") || ends_with(key, "_per_s")))
+        continue;
       flatten(value, "run." + key, out);
     }
   }
@@ -65,7 +67,8 @@ unsigned batch_threads(std::size_t jobs, unsigned limit) {
   return std::max(1u, n);
 }
 
-std::vector<BatchOutcome> run_batch(const std::vector<BatchJob>& jobs, unsigned threads, bool quiet) {
+std::vector<BatchOutcome> run_batch(const std::vector<BatchJob>& jobs, unsigned threads,
+                                    bool quiet) {
   std::vector<BatchOutcome> outcomes(jobs.size());
   std::size_t groups = 0;
   for (const auto& job : jobs) groups = std::max(groups, job.group + 1);
@@ -107,7 +110,8 @@ std::vector<BatchOutcome> run_batch(const std::vector<BatchJob>& jobs, unsigned 
         if (!skipped[job.group].exchange(true)) {
           skip_message[job.group] = e.what();
           if (!quiet) {
-            std::cerr << "skipping " << method_name(job.method) << " [" << job.label << "]: " << e.what() << "\n";
+            std::cerr << "skipping " << method_name(job.method) << " [" << job.label
+                      << "]: " << e.what() << "\n";
           }
         }
         continue;
@@ -127,9 +131,10 @@ std::vector<BatchOutcome> run_batch(const std::vector<BatchJob>& jobs, unsigned 
       if (!quiet) {
         if (out.status == BatchOutcome::Status::Done) {
           std::ostringstream line;
-          line << "[" << finished << "/" << jobs.size() << "] " << job.label << " (seed " << job.seed
-               << "): " << stats::format_short(out.wall_s) << " s";
-          if (const auto phi = out.metrics.find("packing_fraction.sensor"); phi != out.metrics.end()) {
+          line << "[" << finished << "/" << jobs.size() << "] " << job.label << " (seed "
+               << job.seed << "): " << stats::format_short(out.wall_s) << " s";
+          if (const auto phi = out.metrics.find("packing_fraction.sensor");
+              phi != out.metrics.end()) {
             line << ", sensor phi " << stats::format_short(phi->second);
           }
           std::cerr << line.str() << " -> " << job.dir.string() << "\n";
@@ -161,8 +166,13 @@ std::vector<BatchOutcome> run_batch(const std::vector<BatchJob>& jobs, unsigned 
 
 nlohmann::json summary_json(const stats::Summary& s) {
   if (s.n == 0) return nullptr;
-  return {{"n", s.n},        {"mean", s.mean}, {"sd", s.sd},   {"se", s.se},
-          {"ci95", {s.ci_low, s.ci_high}},     {"min", s.min}, {"max", s.max},
+  return {{"n", s.n},
+          {"mean", s.mean},
+          {"sd", s.sd},
+          {"se", s.se},
+          {"ci95", {s.ci_low, s.ci_high}},
+          {"min", s.min},
+          {"max", s.max},
           {"median", s.median}};
 }
 

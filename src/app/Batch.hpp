@@ -58,7 +58,8 @@ unsigned batch_threads(std::size_t jobs, unsigned limit);
 /// group as skipped: its later jobs are not started. A RunError fails that job only. With
 /// several threads each run's OpenMP team is shrunk so that the machine is not
 /// oversubscribed. Unless `quiet`, one line per finished run goes to stderr.
-std::vector<BatchOutcome> run_batch(const std::vector<BatchJob>& jobs, unsigned threads, bool quiet);
+std::vector<BatchOutcome> run_batch(const std::vector<BatchJob>& jobs, unsigned threads,
+                                    bool quiet);
 
 /// A summary as JSON: n, mean, sd, se, ci95 [low, high], min, max, median (null when n = 0).
 nlohmann::json summary_json(const stats::Summary& s);

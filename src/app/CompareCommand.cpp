@@ -42,10 +42,12 @@ std::vector<Method> parse_methods(const std::string& list) {
   std::stringstream ss(list);
   for (std::string name; std::getline(ss, name, ',');) {
     if (name.empty()) continue;
-    if (!seen.insert(name).second) throw InputError("--methods " + list + ": '" + name + "' is listed twice");
+    if (!seen.insert(name).second)
+      throw InputError("--methods " + list + ": '" + name + "' is listed twice");
     methods.push_back(parse_method(name));
   }
-  if (methods.empty()) throw InputError("--methods '" + list + "': name at least one of dem, deposition, ls");
+  if (methods.empty())
+    throw InputError("--methods '" + list + "': name at least one of dem, deposition, ls");
   return methods;
 }
 
@@ -56,7 +58,8 @@ int compare_command(const CompareArgs& args) {
   ensure_directory(out);
 
   std::vector<std::uint64_t> seeds;
-  for (int k = 1; k <= args.seeds; ++k) seeds.push_back(stats::derived_seed(args.seed, static_cast<std::size_t>(k)));
+  for (int k = 1; k <= args.seeds; ++k)
+    seeds.push_back(stats::derived_seed(args.seed, static_cast<std::size_t>(k)));
   std::vector<BatchJob> jobs;
   for (std::size_t m = 0; m < methods.size(); ++m) {
     const std::string name(method_name(methods[m]));
@@ -67,8 +70,8 @@ int compare_command(const CompareArgs& args) {
   }
   const unsigned threads = batch_threads(jobs.size(), args.threads);
   if (!args.quiet) {
-    std::cerr << "compare " << scene.name << ": " << methods.size() << " method(s) x " << seeds.size()
-              << " seed(s) on " << threads << " thread(s)\n";
+    std::cerr << "compare " << scene.name << ": " << methods.size() << " method(s) x "
+              << seeds.size() << " seed(s) on " << threads << " thread(s)\n";
   }
   const std::vector<BatchOutcome> outcomes = run_batch(jobs, threads, args.quiet);
 
@@ -88,7 +91,8 @@ int compare_command(const CompareArgs& args) {
       if (o.status == BatchOutcome::Status::Skipped) {
         skipped = o.message;
       } else if (o.status == BatchOutcome::Status::Failed) {
-        failed.push_back({{"seed", jobs[i].seed}, {"dir", jobs[i].dir.string()}, {"message", o.message}});
+        failed.push_back(
+            {{"seed", jobs[i].seed}, {"dir", jobs[i].dir.string()}, {"message", o.message}});
         ++failed_runs;
       } else {
         s.wall_s.push_back(o.wall_s);
@@ -104,7 +108,8 @@ int compare_command(const CompareArgs& args) {
     std::string why;
     for (const auto& mj : method_json) {
       why += "\n  " + mj["name"].get<std::string>() + ": " +
-             (mj["skipped"].is_null() ? std::string("every run failed") : mj["skipped"].get<std::string>());
+             (mj["skipped"].is_null() ? std::string("every run failed")
+                                      : mj["skipped"].get<std::string>());
     }
     const std::string message = "compare " + args.scene + ": no method produced a run:" + why;
     if (failed_runs > 0) throw RunError(message);
@@ -143,14 +148,17 @@ int compare_command(const CompareArgs& args) {
   write_file_atomic(out / "compare.json", j.dump(2) + "\n");
 
   std::ostringstream title;
-  title << "compare: " << scene.name << " (" << seeds.size() << " seeds from base seed " << args.seed
-        << ", revision " << git_revision() << ")";
+  title << "compare: " << scene.name << " (" << seeds.size() << " seeds from base seed "
+        << args.seed << ", revision " << git_revision() << ")";
   std::string md = stats::comparison_markdown(c, title.str());
   std::string notes;
   for (const auto& mj : method_json) {
-    if (!mj["skipped"].is_null()) notes += "- " + mj["name"].get<std::string>() + " skipped: " + mj["skipped"].get<std::string>() + "\n";
+    if (!mj["skipped"].is_null())
+      notes += "- " + mj["name"].get<std::string>() +
+               " skipped: " + mj["skipped"].get<std::string>() + "\n";
     for (const auto& f : mj["failed"]) {
-      notes += "- " + mj["name"].get<std::string>() + " seed " + std::to_string(f["seed"].get<std::uint64_t>()) +
+      notes += "- " + mj["name"].get<std::string>() + " seed " +
+               std::to_string(f["seed"].get<std::uint64_t>()) +
                " failed: " + f["message"].get<std::string>() + "\n";
     }
   }
@@ -158,10 +166,13 @@ int compare_command(const CompareArgs& args) {
   write_file_atomic(out / "compare.md", md);
   if (!args.quiet) {
     for (const auto& mj : method_json) {
-      if (!mj["skipped"].is_null()) std::cerr << "compare: " << mj["name"].get<std::string>() << " skipped (" << mj["skipped"].get<std::string>() << ")\n";
+      if (!mj["skipped"].is_null())
+        std::cerr << "compare: " << mj["name"].get<std::string>() << " skipped ("
+                  << mj["skipped"].get<std::string>() << ")\n";
     }
-    std::cerr << "compare: " << c.methods.size() << " method(s), " << c.metrics.size() << " metrics -> "
-              << (out / "compare.json").string() << ", " << (out / "compare.md").string() << "\n";
+    std::cerr << "compare: " << c.methods.size() << " method(s), " << c.metrics.size()
+              << " metrics -> " << (out / "compare.json").string() << ", "
+              << (out / "compare.md").string() << "\n";
   }
   if (failed_runs > 0) {
     std::cerr << "compare: " << failed_runs << " run(s) failed (listed in compare.md)\n";
@@ -176,13 +187,17 @@ void add_compare_command(CLI::App& cli, Action& chosen) {
   auto* cmd = cli.add_subcommand("compare", "Run several methods over several seeds and compare");
   auto args = std::make_shared<CompareArgs>();
   cmd->add_option("SCENE", args->scene, "Scene file")->required();
-  cmd->add_option("--methods", args->methods, "Comma-separated methods (default dem,deposition,ls)");
-  cmd->add_option("--seeds", args->seeds, "Independent seeds per method (default 5)")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", args->seed,
-                  "Base seed (default 1): run k of every method uses the k-th seed derived from it");
+  cmd->add_option("--methods", args->methods,
+                  "Comma-separated methods (default dem,deposition,ls)");
+  cmd->add_option("--seeds", args->seeds, "Independent seeds per method (default 5)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option(
+      "--seed", args->seed,
+      "Base seed (default 1): run k of every method uses the k-th seed derived from it");
   cmd->add_option("--out", args->out, "Output folder (default compare)");
   cmd->add_option("--set", args->overrides, "Override a scene key: section.key=value (repeatable)");
-  cmd->add_option("--threads", args->threads, "Runs at once (default: one per core)")->check(CLI::Range(1, 256));
+  cmd->add_option("--threads", args->threads, "Runs at once (default: one per core)")
+      ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", args->quiet, "No progress on stderr");
   cmd->callback([&chosen, args] { chosen = [args] { return compare_command(*args); }; });
 }

@@ -61,11 +61,13 @@ struct Runs {
 Runs collect_runs(const fs::path& root) {
   std::error_code ec;
   if (!fs::is_directory(root, ec)) {
-    throw InputError(root.string() + ": RESULTS must be a folder holding run folders with report.json");
+    throw InputError(root.string() +
+                     ": RESULTS must be a folder holding run folders with report.json");
   }
   std::vector<fs::path> reports;
   for (fs::recursive_directory_iterator it(root, ec), end; it != end && !ec; it.increment(ec)) {
-    if (it->is_regular_file() && it->path().filename() == "report.json") reports.push_back(it->path());
+    if (it->is_regular_file() && it->path().filename() == "report.json")
+      reports.push_back(it->path());
   }
   if (ec) throw InputError(root.string() + ": cannot list the folder (" + ec.message() + ")");
   if (reports.empty()) throw InputError(root.string() + ": no report.json found in it or below it");
@@ -79,7 +81,8 @@ Runs collect_runs(const fs::path& root) {
     const bool has_run = fs::exists(run_path);
     if (has_run) {
       run = read_json(run_path);
-      if (!run.is_object()) throw InputError(run_path.string() + ": run.json must be a JSON object");
+      if (!run.is_object())
+        throw InputError(run_path.string() + ": run.json must be a JSON object");
     }
     std::string group = "all";
     if (has_run && run.contains("method") && run["method"].is_string()) {
@@ -98,7 +101,8 @@ Runs collect_runs(const fs::path& root) {
   return runs;
 }
 
-nlohmann::json reference_json(const stats::Reference& ref, const Runs& runs, const std::string& from) {
+nlohmann::json reference_json(const stats::Reference& ref, const Runs& runs,
+                              const std::string& from) {
   nlohmann::json groups = nlohmann::json::object();
   for (const auto& [group, metrics] : ref) {
     nlohmann::json m = nlohmann::json::object();
@@ -113,8 +117,12 @@ nlohmann::json reference_json(const stats::Reference& ref, const Runs& runs, con
     }
     groups[group] = {{"runs", n}, {"scenes", scenes}, {"metrics", m}};
   }
-  return {{"format", "beadpack-reference"}, {"version", 1}, {"revision", std::string(git_revision())},
-          {"from", from}, {"runs", runs.count}, {"groups", groups}};
+  return {{"format", "beadpack-reference"},
+          {"version", 1},
+          {"revision", std::string(git_revision())},
+          {"from", from},
+          {"runs", runs.count},
+          {"groups", groups}};
 }
 
 double number_at(const nlohmann::json& j, const char* key, const std::string& where) {
@@ -128,10 +136,12 @@ stats::Reference parse_reference(const fs::path& path) {
   const nlohmann::json j = read_json(path);
   const std::string file = path.string();
   if (!j.is_object() || j.value("format", "") != "beadpack-reference") {
-    throw InputError(file + ": not a beadpack reference (\"format\": \"beadpack-reference\" expected; "
-                            "write one with --write-reference)");
+    throw InputError(file +
+                     ": not a beadpack reference (\"format\": \"beadpack-reference\" expected; "
+                     "write one with --write-reference)");
   }
-  if (!j.contains("groups") || !j["groups"].is_object()) throw InputError(file + ": 'groups' must be an object");
+  if (!j.contains("groups") || !j["groups"].is_object())
+    throw InputError(file + ": 'groups' must be an object");
   stats::Reference ref;
   for (const auto& [group, g] : j["groups"].items()) {
     const std::string where = file + ": groups." + group;
@@ -150,16 +160,18 @@ stats::Reference parse_reference(const fs::path& path) {
       r.n = static_cast<std::size_t>(n);
       r.mean = number_at(m, "mean", mwhere);
       r.sd = number_at(m, "sd", mwhere);
-      if (!(r.sd >= 0.0)) throw InputError(mwhere + ": 'sd' = " + format_value(r.sd) + " must be >= 0");
+      if (!(r.sd >= 0.0))
+        throw InputError(mwhere + ": 'sd' = " + format_value(r.sd) + " must be >= 0");
       if (m.contains("samples")) {
-        if (!m["samples"].is_array()) throw InputError(mwhere + ": 'samples' must be a list of numbers");
+        if (!m["samples"].is_array())
+          throw InputError(mwhere + ": 'samples' must be a list of numbers");
         for (const auto& v : m["samples"]) {
           if (!v.is_number()) throw InputError(mwhere + ": 'samples' must be a list of numbers");
           r.samples.push_back(v.get<double>());
         }
         if (!r.samples.empty() && r.samples.size() != r.n) {
-          throw InputError(mwhere + ": " + std::to_string(r.samples.size()) + " samples but n = " +
-                           std::to_string(r.n));
+          throw InputError(mwhere + ": " + std::to_string(r.samples.size()) +
+                           " samples but n = " + std::to_string(r.n));
         }
       }
       out[name] = std::move(r);
@@ -170,7 +182,8 @@ stats::Reference parse_reference(const fs::path& path) {
 }
 
 std::string stat_text(std::size_t n, double mean, double sd) {
-  return stats::format_short(mean) + " ± " + stats::format_short(sd) + " (n " + std::to_string(n) + ")";
+  return stats::format_short(mean) + " ± " + stats::format_short(sd) + " (n " + std::to_string(n) +
+         ")";
 }
 
 int regress_command(const RegressArgs& args) {
@@ -182,8 +195,8 @@ int regress_command(const RegressArgs& args) {
     write_file_atomic(path, reference_json(ref, runs, args.results).dump(2) + "\n");
     std::size_t metrics = 0;
     for (const auto& [g, m] : ref) metrics += m.size();
-    std::cout << "regress: reference of " << runs.count << " run(s), " << ref.size() << " group(s), "
-              << metrics << " metrics -> " << path.string() << "\n";
+    std::cout << "regress: reference of " << runs.count << " run(s), " << ref.size()
+              << " group(s), " << metrics << " metrics -> " << path.string() << "\n";
     return 0;
   }
   const stats::Reference ref = parse_reference(args.reference);
@@ -194,7 +207,8 @@ int regress_command(const RegressArgs& args) {
   const auto failures = r.failures();
   for (const auto* v : failures) {
     if (v->test == "missing") {
-      std::cout << "MISSING " << v->group << "/" << v->metric << ": in the reference, not in the runs\n";
+      std::cout << "MISSING " << v->group << "/" << v->metric
+                << ": in the reference, not in the runs\n";
       continue;
     }
     std::cout << "CHANGED " << v->group << "/" << v->metric << ": "
@@ -205,16 +219,18 @@ int regress_command(const RegressArgs& args) {
     std::cout << ", Holm-adjusted p " << stats::format_short(v->adjusted_p) << "\n";
   }
   if (!args.quiet && !r.new_metrics.empty()) {
-    std::cout << "regress: " << r.new_metrics.size() << " metric(s) not in the reference, not tested";
+    std::cout << "regress: " << r.new_metrics.size()
+              << " metric(s) not in the reference, not tested";
     for (std::size_t i = 0; i < std::min<std::size_t>(r.new_metrics.size(), 5); ++i) {
       std::cout << (i ? ", " : ": ") << r.new_metrics[i];
     }
     std::cout << (r.new_metrics.size() > 5 ? ", ...\n" : "\n");
   }
-  std::cout << "regress: " << runs.count << " run(s), " << r.verdicts.size() << " metrics, " << r.tests
-            << " tests, alpha " << stats::format_short(args.alpha) << " (Holm): ";
+  std::cout << "regress: " << runs.count << " run(s), " << r.verdicts.size() << " metrics, "
+            << r.tests << " tests, alpha " << stats::format_short(args.alpha) << " (Holm): ";
   if (r.failed()) {
-    std::cout << failures.size() << " significant change(s), " << r.missing_groups.size() << " missing group(s)\n";
+    std::cout << failures.size() << " significant change(s), " << r.missing_groups.size()
+              << " missing group(s)\n";
     return 1;
   }
   std::cout << "no significant change\n";
@@ -230,7 +246,8 @@ void add_regress_command(CLI::App& cli, Action& chosen) {
       "t-test (mean) and the two-sample Kolmogorov-Smirnov test (distribution); all p-values "
       "Holm-Bonferroni corrected at --alpha. Exit 1 names each significant change.");
   auto args = std::make_shared<RegressArgs>();
-  cmd->add_option("RESULTS", args->results, "Folder of run folders (each with report.json)")->required();
+  cmd->add_option("RESULTS", args->results, "Folder of run folders (each with report.json)")
+      ->required();
   cmd->add_option("--reference", args->reference, "Reference statistics (REF.json)")->required();
   cmd->add_option("--alpha", args->alpha, "Family-wise significance level (default 0.01)")
       ->check(CLI::Range(0.0, 1.0));

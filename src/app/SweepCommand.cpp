@@ -67,7 +67,8 @@ int sweep_command(const SweepArgs& args) {
   const std::filesystem::path out(args.out);
   ensure_directory(out);
   std::vector<std::uint64_t> seeds;
-  for (std::size_t k = 1; k <= sweep.seeds; ++k) seeds.push_back(stats::derived_seed(sweep.seed, k));
+  for (std::size_t k = 1; k <= sweep.seeds; ++k)
+    seeds.push_back(stats::derived_seed(sweep.seed, k));
 
   std::vector<BatchJob> jobs;
   for (std::size_t p = 0; p < points.size(); ++p) {
@@ -77,8 +78,10 @@ int sweep_command(const SweepArgs& args) {
         const std::string folder = "point-" + std::to_string(p);
         // A method skipped at one point (say the scene leaves no sensor) may run at others:
         // the skip group is the (point, method) pair.
-        jobs.push_back({&scenes[p], methods[m], seeds[k], out / folder / name / ("seed-" + std::to_string(k + 1)),
-                        p * methods.size() + m, folder + " " + name + " seed-" + std::to_string(k + 1)});
+        jobs.push_back({&scenes[p], methods[m], seeds[k],
+                        out / folder / name / ("seed-" + std::to_string(k + 1)),
+                        p * methods.size() + m,
+                        folder + " " + name + " seed-" + std::to_string(k + 1)});
       }
     }
   }
@@ -146,7 +149,7 @@ int sweep_command(const SweepArgs& args) {
   for (const auto& p : sweep.parameters) {
     nlohmann::json values = nlohmann::json::array();
     for (const auto& v : p.values) values.push_back(v.toml);
-    params.push_back({{"key", p.key}, {"values", values}});
+    params.push_back({{"keys", p.keys}, {"values", values}});
   }
   j["parameters"] = params;
   nlohmann::json point_json = nlohmann::json::array();
@@ -167,7 +170,8 @@ int sweep_command(const SweepArgs& args) {
       c["skipped"] = cell.skipped.empty() ? nlohmann::json(nullptr) : nlohmann::json(cell.skipped);
       c["wall_s"] = summary_json(stats::summarize(cell.samples.wall_s));
       nlohmann::json metrics = nlohmann::json::object();
-      for (const auto& [name, values] : cell.samples.metrics) metrics[name] = summary_json(stats::summarize(values));
+      for (const auto& [name, values] : cell.samples.metrics)
+        metrics[name] = summary_json(stats::summarize(values));
       c["metrics"] = metrics;
       mj[cell.samples.method] = c;
     }
@@ -179,10 +183,12 @@ int sweep_command(const SweepArgs& args) {
 
   // sweep.csv: the chosen metrics (or all), mean and sd; empty cells where a run is missing.
   const std::vector<std::string> columns =
-      sweep.metrics.empty() ? std::vector<std::string>(all_metrics.begin(), all_metrics.end()) : sweep.metrics;
+      sweep.metrics.empty() ? std::vector<std::string>(all_metrics.begin(), all_metrics.end())
+                            : sweep.metrics;
   for (const auto& name : sweep.metrics) {
     if (!all_metrics.contains(name) && !args.quiet) {
-      std::cerr << "sweep: metric '" << name << "' (" << args.sweep << ": metrics) is in no report\n";
+      std::cerr << "sweep: metric '" << name << "' (" << args.sweep
+                << ": metrics) is in no report\n";
     }
   }
   // Parameter columns: the union over the points in first-seen order (two values of one
@@ -190,7 +196,8 @@ int sweep_command(const SweepArgs& args) {
   std::vector<std::string> parameter_columns;
   for (const auto& p : points) {
     for (const auto& [column, text] : p.cells) {
-      if (std::find(parameter_columns.begin(), parameter_columns.end(), column) == parameter_columns.end()) {
+      if (std::find(parameter_columns.begin(), parameter_columns.end(), column) ==
+          parameter_columns.end()) {
         parameter_columns.push_back(column);
       }
     }
@@ -199,7 +206,8 @@ int sweep_command(const SweepArgs& args) {
   csv << "point,method";
   for (const auto& column : parameter_columns) csv << "," << csv_cell(column);
   csv << ",runs";
-  for (const auto& name : columns) csv << "," << csv_cell(name + ".mean") << "," << csv_cell(name + ".sd");
+  for (const auto& name : columns)
+    csv << "," << csv_cell(name + ".mean") << "," << csv_cell(name + ".sd");
   csv << "\n";
   for (std::size_t p = 0; p < points.size(); ++p) {
     for (std::size_t m = 0; m < methods.size(); ++m) {
@@ -243,7 +251,8 @@ void add_sweep_command(CLI::App& cli, Action& chosen) {
   auto args = std::make_shared<SweepArgs>();
   cmd->add_option("SWEEP", args->sweep, "Sweep file (TOML)")->required();
   cmd->add_option("--out", args->out, "Output folder (default sweep)");
-  cmd->add_option("--threads", args->threads, "Runs at once (default: one per core)")->check(CLI::Range(1, 256));
+  cmd->add_option("--threads", args->threads, "Runs at once (default: one per core)")
+      ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", args->quiet, "No progress on stderr");
   cmd->callback([&chosen, args] { chosen = [args] { return sweep_command(*args); }; });
 }

@@ -2,11 +2,12 @@
 // SPDX-License-Identifier: MIT
 #include "scene/SweepFile.hpp"
 
+#include <toml++/toml.h>
+
 #include <charconv>
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "core/Errors.hpp"
 
@@ -59,8 +60,9 @@ std::string to_toml(const toml::node& node, const std::string& where) {
     }
     return out + (first ? "}" : " }");
   }
-  throw InputError(where + ": a value must be a number, string, boolean, array or inline "
-                           "table (dates are not scene values)");
+  throw InputError(where +
+                   ": a value must be a number, string, boolean, array or inline "
+                   "table (dates are not scene values)");
 }
 
 // The sweep.csv cells of one value of `key`.
@@ -87,7 +89,8 @@ std::vector<std::string> string_list(const toml::table& root, const std::string&
     return {};
   }
   const auto* array = node->as_array();
-  if (!array) throw InputError(origin + line_of(*node) + ": '" + key + "' must be a list of strings");
+  if (!array)
+    throw InputError(origin + line_of(*node) + ": '" + key + "' must be a list of strings");
   std::vector<std::string> out;
   for (const auto& element : *array) {
     const auto* s = element.as_string();
@@ -117,7 +120,9 @@ std::vector<SweepPoint> Sweep::points() const {
     point.overrides = set;
     for (std::size_t k = 0; k < parameters.size(); ++k) {
       const SweepValue& v = parameters[k].values[digit[k]];
-      point.overrides.push_back(parameters[k].key + "=" + v.toml);
+      for (std::size_t j = 0; j < parameters[k].keys.size(); ++j) {
+        point.overrides.push_back(parameters[k].keys[j] + "=" + v.toml[j]);
+      }
       point.cells.insert(point.cells.end(), v.cells.begin(), v.cells.end());
     }
     out.push_back(std::move(point));
@@ -131,11 +136,11 @@ Sweep parse_sweep(std::string_view text, const std::string& origin,
   try {
     root = toml::parse(text, origin);
   } catch (const toml::parse_error& e) {
-    throw InputError(origin + " (line " + std::to_string(e.source().begin.line) + "): " +
-                     std::string(e.description()));
+    throw InputError(origin + " (line " + std::to_string(e.source().begin.line) +
+                     "): " + std::string(e.description()));
   }
-  static const std::set<std::string> known{"name", "scene", "methods", "seeds", "seed",
-                                           "set", "metrics", "parameter"};
+  static const std::set<std::string> known{"name", "scene", "methods", "seeds",
+                                           "seed", "set",   "metrics", "parameter"};
   for (const auto& [k, v] : root) {
     if (!known.contains(std::string(k.str()))) {
       throw InputError(origin + line_of(v) + ": unknown key '" + std::string(k.str()) +
@@ -147,7 +152,8 @@ Sweep parse_sweep(std::string_view text, const std::string& origin,
   sweep.name = std::filesystem::path(origin).stem().string();
   if (const toml::node* n = root.get("name")) {
     const auto* s = n->as_string();
-    if (!s || s->get().empty()) throw InputError(origin + line_of(*n) + ": 'name' must be a non-empty string");
+    if (!s || s->get().empty())
+      throw InputError(origin + line_of(*n) + ": 'name' must be a non-empty string");
     sweep.name = s->get();
   }
   const toml::node* scene = root.get("scene");
@@ -194,25 +200,66 @@ Sweep parse_sweep(std::string_view text, const std::string& origin,
       const toml::table& t = *array->get(i)->as_table();
       const std::string where = origin + line_of(t) + ": parameter[" + std::to_string(i) + "]";
       for (const auto& [k, v] : t) {
-        if (k.str() != "key" && k.str() != "values") {
-          throw InputError(where + ": unknown key '" + std::string(k.str()) + "'; allowed are key, values");
+        if (k.str() != "key" && k.str() != "keys" && k.str() != "values") {
+          throw InputError(where + ": unknown key '" + std::string(k.str()) +
+                           "'; allowed are key (or keys), values");
         }
       }
-      const toml::node* key = t.get("key");
-      if (!key || !key->as_string() || key->as_string()->get().empty() ||
-          key->as_string()->get().find('=') != std::string::npos) {
-        throw InputError(where + ": 'key' must be a scene key such as \"composition.count\"");
-      }
+      const auto scene_key = [&](const toml::node* node) {
+        if (!node || !node->as_string() || node->as_string()->get().empty() ||
+            node->as_string()->get().find('=') != std::string::npos) {
+          throw InputError(where +
+                           ": a varied key must be a scene key such as "
+                           "\"composition.count\"");
+        }
+        return node->as_string()->get();
+      };
       SweepParameter p;
-      p.key = key->as_string()->get();
-      if (!seen.insert(p.key).second) throw InputError(where + ": key '" + p.key + "' is varied twice");
+      const toml::node* key = t.get("key");
+      const toml::node* keys = t.get("keys");
+      if ((key != nullptr) == (keys != nullptr)) {
+        throw InputError(where +
+                         ": give exactly one of 'key' (one varied key) and 'keys' "
+                         "(several keys varied together)");
+      }
+      // With `keys`, each value is a list holding one value per key, in order.
+      const bool together = keys != nullptr;
+      if (together) {
+        if (!keys->as_array() || keys->as_array()->empty()) {
+          throw InputError(where + ": 'keys' must be a non-empty list of scene keys");
+        }
+        for (const auto& k : *keys->as_array()) p.keys.push_back(scene_key(&k));
+      } else {
+        p.keys.push_back(scene_key(key));
+      }
+      std::string names;
+      for (const auto& k : p.keys) {
+        if (!seen.insert(k).second) throw InputError(where + ": key '" + k + "' is varied twice");
+        names += (names.empty() ? "" : ", ") + k;
+      }
       const toml::node* values = t.get("values");
       if (!values || !values->as_array() || values->as_array()->empty()) {
-        throw InputError(where + " (" + p.key + "): 'values' must be a non-empty list");
+        throw InputError(where + " (" + names + "): 'values' must be a non-empty list");
       }
       for (const auto& v : *values->as_array()) {
-        const std::string vwhere = where + " (" + p.key + ")" + line_of(v);
-        p.values.push_back({to_toml(v, vwhere), cells_of(p.key, v, vwhere)});
+        const std::string vwhere = where + " (" + names + ")" + line_of(v);
+        SweepValue value;
+        if (together) {
+          const auto* tuple = v.as_array();
+          if (!tuple || tuple->size() != p.keys.size()) {
+            throw InputError(vwhere + ": each value must be a list of " +
+                             std::to_string(p.keys.size()) + " values, one per key");
+          }
+          for (std::size_t k = 0; k < p.keys.size(); ++k) {
+            value.toml.push_back(to_toml(*tuple->get(k), vwhere));
+            const auto cells = cells_of(p.keys[k], *tuple->get(k), vwhere);
+            value.cells.insert(value.cells.end(), cells.begin(), cells.end());
+          }
+        } else {
+          value.toml.push_back(to_toml(v, vwhere));
+          value.cells = cells_of(p.keys[0], v, vwhere);
+        }
+        p.values.push_back(std::move(value));
       }
       sweep.parameters.push_back(std::move(p));
     }

@@ -21,8 +21,12 @@
 //     key = "material.friction"
 //     values = [0.1, 0.3, 0.5]
 //
-// `key` is any key that `--set` accepts (section.key or species.<name>.key) and each value
-// is a TOML value (number, string, boolean, array or inline table) that replaces it, as
+//     [[parameter]]                        # several keys varied together (not crossed):
+//     keys = ["composition.count", "container.height"]   # each value is one list
+//     values = [[500, 0.05], [2000, 0.1]]                  # holding a value per key
+//
+// `key` (each of `keys`) is any key that `--set` accepts (section.key or species.<name>.key) and
+// each value is a TOML value (number, string, boolean, array or inline table) that replaces it, as
 // `--set key=value` would; each point's scene is validated like a scene file. In sweep.csv
 // a parameter's value is one column named after the key, or, for an inline table, one
 // column per entry ("composition.volume_fractions.S").
@@ -41,15 +45,15 @@ namespace beadpack {
 /// A cell of sweep.csv: column name and text.
 using SweepCell = std::pair<std::string, std::string>;
 
-/// One value of a varied key.
+/// One value of a varied key (or one tuple of keys varied together).
 struct SweepValue {
-  std::string toml;              ///< the value as TOML text (the right side of `--set`)
-  std::vector<SweepCell> cells;  ///< its columns in sweep.csv
+  std::vector<std::string> toml;  ///< per key, the value as TOML text (the right of `--set`)
+  std::vector<SweepCell> cells;   ///< its columns in sweep.csv
 };
 
-/// One varied key and its values, in file order.
+/// One varied key, or several varied together, and their values, in file order.
 struct SweepParameter {
-  std::string key;
+  std::vector<std::string> keys;
   std::vector<SweepValue> values;
 };
 
@@ -64,8 +68,8 @@ struct SweepPoint {
 /// (and validated) with load_scene(scene, point.overrides).
 struct Sweep {
   std::string name;
-  std::filesystem::path scene;        ///< resolved against the sweep file's folder
-  std::vector<std::string> methods;   ///< as written; the caller checks them
+  std::filesystem::path scene;       ///< resolved against the sweep file's folder
+  std::vector<std::string> methods;  ///< as written; the caller checks them
   std::size_t seeds = 1;
   std::uint64_t seed = 1;
   std::vector<std::string> set;

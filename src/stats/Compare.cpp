@@ -74,7 +74,9 @@ std::string comparison_markdown(const Comparison& c, const std::string& title) {
   const std::string& ref = c.methods[c.reference];
   md << "# " << title << "\n\n";
   md << "Mean ± sd over the seeds of each method (n runs). For each other method, Δ is its "
-        "mean minus " << ref << "'s, with the two-sided Welch p-value (pW) and the "
+        "mean minus "
+     << ref
+     << "'s, with the two-sided Welch p-value (pW) and the "
         "two-sample Kolmogorov–Smirnov p-value (pKS). No multiple-testing correction is "
         "applied here: with many metrics, a few p < 0.05 are expected by chance.\n\n";
   md << "| metric |";
@@ -101,12 +103,13 @@ std::string comparison_markdown(const Comparison& c, const std::string& title) {
         continue;
       }
       const auto& d = row.vs_reference[i];
-      md << " " << format_short(d.difference) << " (" << p_text(d.welch_p) << ", "
-         << p_text(d.ks_p) << ") |";
+      md << " " << format_short(d.difference) << " (" << p_text(d.welch_p) << ", " << p_text(d.ks_p)
+         << ") |";
     }
     md << "\n";
   }
-  md << "\n## Wall time per run (s)\n\n| method | mean ± sd | min | max | runs |\n|---|---|---|---|---|\n";
+  md << "\n## Wall time per run (s)\n\n| method | mean ± sd | min | max | runs "
+        "|\n|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < c.methods.size(); ++i) {
     const auto& s = c.wall_s[i];
     md << "| " << c.methods[i] << " | " << format_short(s.mean) << " ± " << format_short(s.sd)

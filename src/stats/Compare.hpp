@@ -36,15 +36,15 @@ struct Difference {
 /// One metric across methods (indices as in Comparison::methods).
 struct MetricComparison {
   std::string metric;
-  std::vector<Summary> per_method;     ///< n = 0 where a method has no value of it
+  std::vector<Summary> per_method;       ///< n = 0 where a method has no value of it
   std::vector<Difference> vs_reference;  ///< the reference's own entry: 0 and p < 0
 };
 
 struct Comparison {
   std::vector<std::string> methods;
-  std::size_t reference = 0;                ///< index into methods
-  std::vector<Summary> wall_s;              ///< per method, s
-  std::vector<MetricComparison> metrics;    ///< sorted by metric name
+  std::size_t reference = 0;              ///< index into methods
+  std::vector<Summary> wall_s;            ///< per method, s
+  std::vector<MetricComparison> metrics;  ///< sorted by metric name
 };
 
 /// The reference method of a comparison: "dem" when present, else the first.

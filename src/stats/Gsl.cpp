@@ -34,7 +34,8 @@ double sd(std::span<const double> x) {
 
 double quantile_sorted(std::span<const double> sorted, double p) {
   if (sorted.empty()) throw std::logic_error("stats::gsl::quantile_sorted of no values");
-  if (!(p >= 0.0 && p <= 1.0)) throw std::logic_error("stats::gsl::quantile_sorted: p not in [0, 1]");
+  if (!(p >= 0.0 && p <= 1.0))
+    throw std::logic_error("stats::gsl::quantile_sorted: p not in [0, 1]");
   return gsl_stats_quantile_from_sorted_data(sorted.data(), 1, sorted.size(), p);
 }
 
@@ -67,7 +68,8 @@ std::vector<std::size_t> histogram_counts(std::span<const double> x, double lo, 
       continue;  // outside [lo, hi): not counted, by contract
     }
   }
-  for (std::size_t i = 0; i < bins; ++i) counts[i] += static_cast<std::size_t>(gsl_histogram_get(h.get(), i));
+  for (std::size_t i = 0; i < bins; ++i)
+    counts[i] += static_cast<std::size_t>(gsl_histogram_get(h.get(), i));
   return counts;
 }
 

@@ -50,8 +50,8 @@ double log_choose(double a, double b) {
 
 }  // namespace
 
-WelchResult welch_test(std::size_t n_x, double mean_x, double sd_x, std::size_t n_y,
-                       double mean_y, double sd_y) {
+WelchResult welch_test(std::size_t n_x, double mean_x, double sd_x, std::size_t n_y, double mean_y,
+                       double sd_y) {
   if (n_x < 2 || n_y < 2) {
     throw InputError("Welch's test needs at least 2 values on each side, got " +
                      std::to_string(n_x) + " and " + std::to_string(n_y));

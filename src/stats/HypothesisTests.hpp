@@ -31,8 +31,8 @@ struct WelchResult {
 };
 
 /// Welch's test from summary statistics (n >= 2 on both sides; sd >= 0).
-WelchResult welch_test(std::size_t n_x, double mean_x, double sd_x, std::size_t n_y,
-                       double mean_y, double sd_y);
+WelchResult welch_test(std::size_t n_x, double mean_x, double sd_x, std::size_t n_y, double mean_y,
+                       double sd_y);
 /// Welch's test of two samples (each of at least 2 values).
 WelchResult welch_test(std::span<const double> x, std::span<const double> y);
 
@@ -43,9 +43,9 @@ WelchResult prediction_test(std::size_t n, double mean, double sd, double x);
 
 /// Result of the two-sample Kolmogorov–Smirnov test, two-sided.
 struct KsResult {
-  double d = 0.0;      ///< sup |F_x − F_y| over the pooled values
-  double p = 1.0;      ///< P(D >= d) under the null of one continuous distribution
-  bool exact = true;   ///< exact lattice-path p-value (else the asymptotic one)
+  double d = 0.0;     ///< sup |F_x − F_y| over the pooled values
+  double p = 1.0;     ///< P(D >= d) under the null of one continuous distribution
+  bool exact = true;  ///< exact lattice-path p-value (else the asymptotic one)
 };
 
 /// Two-sample KS test (each sample at least 1 value). Exact p-value while n_x·n_y <=

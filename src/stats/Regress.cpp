@@ -31,7 +31,8 @@ std::vector<double> holm_adjust(const std::vector<double>& p) {
   const std::size_t m = p.size();
   std::vector<std::size_t> order(m);
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p[a] < p[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return p[a] < p[b]; });
   std::vector<double> adjusted(m, 1.0);
   double running = 0.0;
   for (std::size_t k = 0; k < m; ++k) {
@@ -110,7 +111,8 @@ RegressResult regress(const Reference& reference, const GroupedSamples& runs, do
       } else {
         if (v.current.n >= 2) {
           v.test = "welch";
-          v.welch_p = welch_test(v.current.n, v.current.mean, v.current.sd, ref.n, ref.mean, ref.sd).p;
+          v.welch_p =
+              welch_test(v.current.n, v.current.mean, v.current.sd, ref.n, ref.mean, ref.sd).p;
         } else {
           v.test = "prediction";
           v.welch_p = prediction_test(ref.n, ref.mean, ref.sd, values.front()).p;

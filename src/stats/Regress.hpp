@@ -55,17 +55,17 @@ struct MetricVerdict {
   std::string metric;
   ReferenceMetric reference;  ///< without samples
   Summary current;
-  std::string test;           ///< "welch", "prediction", "exact" or "missing"
-  double welch_p = -1.0;      ///< raw p of the mean test (< 0: not run)
-  double ks_p = -1.0;         ///< raw KS p (< 0: not run)
-  double adjusted_p = 1.0;    ///< smallest Holm-adjusted p of the metric's tests
+  std::string test;         ///< "welch", "prediction", "exact" or "missing"
+  double welch_p = -1.0;    ///< raw p of the mean test (< 0: not run)
+  double ks_p = -1.0;       ///< raw KS p (< 0: not run)
+  double adjusted_p = 1.0;  ///< smallest Holm-adjusted p of the metric's tests
   bool significant = false;
 };
 
 struct RegressResult {
   double alpha = 0.01;
-  std::size_t tests = 0;                ///< p-values in the Holm correction
-  std::vector<MetricVerdict> verdicts;  ///< every reference metric, in group/metric order
+  std::size_t tests = 0;                    ///< p-values in the Holm correction
+  std::vector<MetricVerdict> verdicts;      ///< every reference metric, in group/metric order
   std::vector<std::string> missing_groups;  ///< in the reference, not in the runs
   std::vector<std::string> new_metrics;     ///< "group/metric" only in the runs
   /// Whether any metric changed significantly or anything of the reference is missing.

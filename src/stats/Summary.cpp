@@ -39,8 +39,8 @@ Interval t_confidence_interval(std::span<const double> x, double level) {
                      std::to_string(x.size()));
   }
   const double m = gsl::mean(x);
-  const double half = gsl::t_quantile(0.5 * (1.0 + level), static_cast<double>(x.size() - 1)) *
-                      standard_error(x);
+  const double half =
+      gsl::t_quantile(0.5 * (1.0 + level), static_cast<double>(x.size() - 1)) * standard_error(x);
   return {m - half, m + half};
 }
 

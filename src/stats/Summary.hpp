@@ -12,9 +12,9 @@ namespace beadpack::stats {
 struct Summary {
   std::size_t n = 0;
   double mean = 0.0;
-  double sd = 0.0;       ///< sample standard deviation (divisor n − 1); 0 when n < 2
-  double se = 0.0;       ///< standard error of the mean, sd/√n
-  double ci_low = 0.0;   ///< t-based confidence interval of the mean (= mean when n < 2)
+  double sd = 0.0;      ///< sample standard deviation (divisor n − 1); 0 when n < 2
+  double se = 0.0;      ///< standard error of the mean, sd/√n
+  double ci_low = 0.0;  ///< t-based confidence interval of the mean (= mean when n < 2)
   double ci_high = 0.0;
   double min = 0.0;
   double max = 0.0;

@@ -44,7 +44,9 @@ boundary = "periodic"
 sensor_inset = { wall = 0.5, base = 1.0, top = 1.0 }
 )";
 
-nlohmann::json read_json(const std::filesystem::path& p) { return nlohmann::json::parse(files::read_text(p)); }
+nlohmann::json read_json(const std::filesystem::path& p) {
+  return nlohmann::json::parse(files::read_text(p));
+}
 
 bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
@@ -58,13 +60,14 @@ bool is_timing(const std::string& metric) {
 
 }  // namespace
 
-TEST_CASE("compare: runs, skips, statistics, and independence of the thread count", "[app][compare]") {
+TEST_CASE("compare: runs, skips, statistics, and independence of the thread count",
+          "[app][compare]") {
   files::TempDir dir;
   const auto scene = dir / "tiny.toml";
   files::write_text(scene, tiny_box);
   const auto out2 = dir / "two";
-  const auto r2 = run_beadpack({"compare", scene.string(), "--methods", "dem,deposition,ls", "--seeds", "3",
-                                "--out", out2.string(), "--threads", "2"});
+  const auto r2 = run_beadpack({"compare", scene.string(), "--methods", "dem,deposition,ls",
+                                "--seeds", "3", "--out", out2.string(), "--threads", "2"});
   INFO(r2.out << r2.err);
   REQUIRE(r2.exit_code == 0);
   // dem cannot run this scene: skipped with the reason, not a failure.
@@ -94,7 +97,8 @@ TEST_CASE("compare: runs, skips, statistics, and independence of the thread coun
   std::vector<double> dep, ls;
   for (int k = 1; k <= 3; ++k) {
     const auto seed = "seed-" + std::to_string(k);
-    dep.push_back(read_json(out2 / "deposition" / seed / "report.json")["packing_fraction"]["sensor"]);
+    dep.push_back(
+        read_json(out2 / "deposition" / seed / "report.json")["packing_fraction"]["sensor"]);
     ls.push_back(read_json(out2 / "ls" / seed / "report.json")["packing_fraction"]["sensor"]);
   }
   const auto& phi = c["metrics"]["packing_fraction.sensor"];
@@ -114,8 +118,8 @@ TEST_CASE("compare: runs, skips, statistics, and independence of the thread coun
 
   // One thread: the same numbers, but for the wall-clock figures.
   const auto out1 = dir / "one";
-  const auto r1 = run_beadpack({"compare", scene.string(), "--methods", "deposition,ls", "--seeds", "3",
-                                "--out", out1.string(), "--threads", "1", "--quiet"});
+  const auto r1 = run_beadpack({"compare", scene.string(), "--methods", "deposition,ls", "--seeds",
+                                "3", "--out", out1.string(), "--threads", "1", "--quiet"});
   REQUIRE(r1.exit_code == 0);
   CHECK(r1.err.empty());
   const auto c1 = read_json(out1 / "compare.json");
@@ -130,7 +134,8 @@ TEST_CASE("compare: runs, skips, statistics, and independence of the thread coun
 
   // The two sets are the same runs: regress passes one against the other's reference.
   const auto ref = dir / "REF.json";
-  REQUIRE(run_beadpack({"regress", out2.string(), "--reference", ref.string(), "--write-reference"}).exit_code == 0);
+  REQUIRE(run_beadpack({"regress", out2.string(), "--reference", ref.string(), "--write-reference"})
+              .exit_code == 0);
   const auto reg = run_beadpack({"regress", out1.string(), "--reference", ref.string()});
   INFO(reg.out << reg.err);
   CHECK(reg.exit_code == 0);
@@ -140,12 +145,15 @@ TEST_CASE("compare: bad input exits 2", "[app][compare]") {
   files::TempDir dir;
   const auto scene = dir / "tiny.toml";
   files::write_text(scene, tiny_box);
-  const auto unknown = run_beadpack({"compare", scene.string(), "--methods", "deposition,foo", "--out", (dir / "x").string()});
+  const auto unknown = run_beadpack(
+      {"compare", scene.string(), "--methods", "deposition,foo", "--out", (dir / "x").string()});
   CHECK(unknown.exit_code == 2);
   CHECK_THAT(unknown.err, Contains("foo"));
-  const auto twice = run_beadpack({"compare", scene.string(), "--methods", "ls,ls", "--out", (dir / "x").string()});
+  const auto twice = run_beadpack(
+      {"compare", scene.string(), "--methods", "ls,ls", "--out", (dir / "x").string()});
   CHECK(twice.exit_code == 2);
-  const auto only_dem = run_beadpack({"compare", scene.string(), "--methods", "dem", "--out", (dir / "x").string()});
+  const auto only_dem =
+      run_beadpack({"compare", scene.string(), "--methods", "dem", "--out", (dir / "x").string()});
   CHECK(only_dem.exit_code == 2);  // nothing could run
   CHECK_THAT(only_dem.err, Contains("no method produced a run"));
 }
@@ -168,8 +176,10 @@ values = [{ L = 0.9, S = 0.1 }, { L = 0.6, S = 0.4 }]
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
   const std::string csv = files::read_text(out / "sweep.csv");
-  CHECK_THAT(csv, Contains("point,method,composition.volume_fractions.L,composition.volume_fractions.S,runs,"
-                           "network.L-L.spans.mean,network.L-L.spans.sd,"));
+  CHECK_THAT(
+      csv,
+      Contains("point,method,composition.volume_fractions.L,composition.volume_fractions.S,runs,"
+               "network.L-L.spans.mean,network.L-L.spans.sd,"));
   CHECK_THAT(csv, Contains("\n0,deposition,0.9,0.1,2,"));
   CHECK_THAT(csv, Contains("\n1,deposition,0.6,0.4,2,"));
   const auto j = read_json(out / "sweep.json");
@@ -181,8 +191,9 @@ values = [{ L = 0.9, S = 0.1 }, { L = 0.6, S = 0.4 }]
   // The point's mean is the mean over its run folders.
   double sum = 0.0;
   for (int k = 1; k <= 2; ++k) {
-    sum += read_json(out / "point-1" / "deposition" / ("seed-" + std::to_string(k)) / "report.json")
-               ["packing_fraction"]["sensor"].get<double>();
+    sum += read_json(out / "point-1" / "deposition" / ("seed-" + std::to_string(k)) /
+                     "report.json")["packing_fraction"]["sensor"]
+               .get<double>();
   }
   const auto& m = j["points"][1]["methods"]["deposition"]["metrics"]["packing_fraction.sensor"];
   CHECK_THAT(m["mean"].get<double>(), WithinRel(sum / 2, 1e-12));
@@ -193,7 +204,8 @@ TEST_CASE("compare on experiments/scenes/quick.toml with the fast packers", "[ap
   files::TempDir dir;
   const std::string quick = std::string(BEADPACK_SOURCE_DIR) + "/experiments/scenes/quick.toml";
   const auto out = dir / "quick";
-  const auto r = run_beadpack({"compare", quick, "--methods", "deposition,ls", "--seeds", "2", "--out", out.string()});
+  const auto r = run_beadpack(
+      {"compare", quick, "--methods", "deposition,ls", "--seeds", "2", "--out", out.string()});
   INFO(r.out << r.err);
   // A failed run (exit 1) is listed, not fatal; bad input (exit 2) would be a bug here.
   REQUIRE((r.exit_code == 0 || r.exit_code == 1));

@@ -37,8 +37,11 @@ void write_runs(const std::filesystem::path& root, std::uint64_t seed, int runs,
     report["coordination"]["L-L"] = {{"mean", 6.0 + 0.2 * rng.normal()}, {"n", 120}};
     report["network"]["L-L"] = {{"spans", true}, {"largest_fraction", 0.9 + 0.01 * rng.normal()}};
     report["profile"] = {{"z", {0.0, 0.001}}, {"phi", {0.5, 0.6}}};
-    nlohmann::json run = {{"method", "deposition"}, {"seed", k}, {"wall_s", 10.0 * rng.uniform()},
-                          {"spheres_per_s", 1e5 * rng.uniform()}, {"spheres_per_cpu_s", 1e5 * rng.uniform()},
+    nlohmann::json run = {{"method", "deposition"},
+                          {"seed", k},
+                          {"wall_s", 10.0 * rng.uniform()},
+                          {"spheres_per_s", 1e5 * rng.uniform()},
+                          {"spheres_per_cpu_s", 1e5 * rng.uniform()},
                           {"particles", 800}};
     files::write_text(dir / "report.json", report.dump(2));
     files::write_text(dir / "run.json", run.dump(2));
@@ -47,7 +50,8 @@ void write_runs(const std::filesystem::path& root, std::uint64_t seed, int runs,
 
 }  // namespace
 
-TEST_CASE("regress: unshifted set passes, a shifted one fails naming the metric", "[app][regress]") {
+TEST_CASE("regress: unshifted set passes, a shifted one fails naming the metric",
+          "[app][regress]") {
   files::TempDir dir;
   write_runs(dir / "reference-runs", 1, 10, 0.0);
   const auto ref = dir / "ref" / "REF.json";
@@ -62,7 +66,7 @@ TEST_CASE("regress: unshifted set passes, a shifted one fails naming the metric"
   CHECK(m["packing_fraction.sensor"]["samples"].size() == 10);
   CHECK(m["network.L-L.spans"]["mean"] == 1.0);  // booleans as 0/1
   CHECK(m["run.particles"]["sd"] == 0.0);
-  CHECK_FALSE(m.contains("run.wall_s"));         // machine-dependent: not a reference metric
+  CHECK_FALSE(m.contains("run.wall_s"));  // machine-dependent: not a reference metric
   CHECK_FALSE(m.contains("run.spheres_per_s"));
   CHECK_FALSE(m.contains("run.spheres_per_cpu_s"));
   CHECK_FALSE(m.contains("seed"));
@@ -70,8 +74,8 @@ TEST_CASE("regress: unshifted set passes, a shifted one fails naming the metric"
 
   // Fresh seeds, same distributions: 7 metrics, 11 p-values under Holm at 0.01 — passes.
   write_runs(dir / "same", 2, 10, 0.0);
-  const auto same = run_beadpack({"regress", (dir / "same").string(), "--reference", ref.string(),
-                                  "--alpha", "0.01"});
+  const auto same = run_beadpack(
+      {"regress", (dir / "same").string(), "--reference", ref.string(), "--alpha", "0.01"});
   INFO(same.out << same.err);
   CHECK(same.exit_code == 0);
   CHECK_THAT(same.out, Contains("no significant change"));
@@ -79,16 +83,16 @@ TEST_CASE("regress: unshifted set passes, a shifted one fails naming the metric"
   // packing_fraction.sensor shifted by 4 sd with n = 10 a side: Welch t ≈ 4/√0.2 ≈ 9, raw
   // p ~ 1e-7, far below the strictest Holm threshold 0.01/11.
   write_runs(dir / "shifted", 2, 10, 4.0);
-  const auto shifted = run_beadpack({"regress", (dir / "shifted").string(), "--reference",
-                                     ref.string(), "--alpha", "0.01"});
+  const auto shifted = run_beadpack(
+      {"regress", (dir / "shifted").string(), "--reference", ref.string(), "--alpha", "0.01"});
   INFO(shifted.out << shifted.err);
   CHECK(shifted.exit_code == 1);
   CHECK_THAT(shifted.out, Contains("CHANGED deposition/packing_fraction.sensor"));
   CHECK_THAT(shifted.out, Contains("1 significant change(s)"));
 
   // One run alone is tested with the prediction test; an unshifted one passes.
-  const auto one = run_beadpack({"regress", (dir / "same" / "deposition" / "seed-3").string(),
-                                 "--reference", ref.string()});
+  const auto one = run_beadpack(
+      {"regress", (dir / "same" / "deposition" / "seed-3").string(), "--reference", ref.string()});
   INFO(one.out << one.err);
   CHECK(one.exit_code == 0);
 }
@@ -98,16 +102,17 @@ TEST_CASE("regress: bad or missing files exit 2 naming the file", "[app][regress
   write_runs(dir / "runs", 1, 3, 0.0);
   const auto ref = dir / "REF.json";
   REQUIRE(run_beadpack({"regress", (dir / "runs").string(), "--reference", ref.string(),
-                        "--write-reference"}).exit_code == 0);
+                        "--write-reference"})
+              .exit_code == 0);
 
-  const auto no_ref = run_beadpack({"regress", (dir / "runs").string(), "--reference",
-                                    (dir / "nope.json").string()});
+  const auto no_ref = run_beadpack(
+      {"regress", (dir / "runs").string(), "--reference", (dir / "nope.json").string()});
   CHECK(no_ref.exit_code == 2);
   CHECK_THAT(no_ref.err, Contains("nope.json"));
 
   files::write_text(dir / "not-ref.json", "{\"groups\": {}}");
-  const auto wrong = run_beadpack({"regress", (dir / "runs").string(), "--reference",
-                                   (dir / "not-ref.json").string()});
+  const auto wrong = run_beadpack(
+      {"regress", (dir / "runs").string(), "--reference", (dir / "not-ref.json").string()});
   CHECK(wrong.exit_code == 2);
   CHECK_THAT(wrong.err, Contains("not-ref.json"));
 
@@ -118,11 +123,13 @@ TEST_CASE("regress: bad or missing files exit 2 naming the file", "[app][regress
   CHECK_THAT(bad.err, Contains("seed-2/report.json"));
 
   std::filesystem::create_directories(dir / "empty");
-  const auto empty = run_beadpack({"regress", (dir / "empty").string(), "--reference", ref.string()});
+  const auto empty =
+      run_beadpack({"regress", (dir / "empty").string(), "--reference", ref.string()});
   CHECK(empty.exit_code == 2);
   CHECK_THAT(empty.err, Contains("no report.json"));
 
-  const auto missing = run_beadpack({"regress", (dir / "absent").string(), "--reference", ref.string()});
+  const auto missing =
+      run_beadpack({"regress", (dir / "absent").string(), "--reference", ref.string()});
   CHECK(missing.exit_code == 2);
   CHECK_THAT(missing.err, Contains("absent"));
 }

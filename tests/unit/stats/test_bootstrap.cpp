@@ -45,8 +45,8 @@ TEST_CASE("bootstrap: a constant sample has a zero-width interval; bad options r
 
 TEST_CASE("bootstrap of another statistic: the median", "[stats]") {
   const std::vector<double> x{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 1000};
-  const auto i = stats::bootstrap_ci(
-      x, [](std::span<const double> s) { return stats::quantile(s, 0.5); });
+  const auto i =
+      stats::bootstrap_ci(x, [](std::span<const double> s) { return stats::quantile(s, 0.5); });
   // A resample's median is 1000 only when 6 of its 11 draws are the outlier (probability
   // ~2e-4, far beyond the 97.5 % quantile), so the median's interval stays within 1..10,
   // while the mean's is dragged past 10 by the outlier.

@@ -23,7 +23,8 @@ stats::MethodSamples method(const std::string& name, std::vector<double> phi,
 }  // namespace
 
 TEST_CASE("compare: dem is the reference when present, else the first method", "[stats]") {
-  std::vector<stats::MethodSamples> ms{method("deposition", {0.58}, {1}), method("dem", {0.6}, {2})};
+  std::vector<stats::MethodSamples> ms{method("deposition", {0.58}, {1}),
+                                       method("dem", {0.6}, {2})};
   CHECK(stats::default_reference(ms) == 1);
   ms.pop_back();
   ms.push_back(method("ls", {0.64}, {1}));
@@ -31,10 +32,9 @@ TEST_CASE("compare: dem is the reference when present, else the first method", "
 }
 
 TEST_CASE("compare: per-method summaries and differences from the reference", "[stats]") {
-  std::vector<stats::MethodSamples> ms{
-      method("dem", {0.60, 0.61, 0.62}, {10, 12, 14}),
-      method("deposition", {0.57, 0.58, 0.59}, {1, 1, 1}),
-      method("ls", {0.64}, {3})};
+  std::vector<stats::MethodSamples> ms{method("dem", {0.60, 0.61, 0.62}, {10, 12, 14}),
+                                       method("deposition", {0.57, 0.58, 0.59}, {1, 1, 1}),
+                                       method("ls", {0.64}, {3})};
   ms[1].metrics["network.L-L.spans"] = {1, 1, 1};  // a metric only one method has
   const stats::Comparison c = stats::compare(ms, 0);
   REQUIRE(c.methods == std::vector<std::string>{"dem", "deposition", "ls"});

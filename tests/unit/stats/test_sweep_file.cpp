@@ -35,9 +35,10 @@ values = [0.1, 0.5, 1]
   CHECK(s.seed == 7);
   const auto points = s.points();
   REQUIRE(points.size() == 6);
-  CHECK(points[0].overrides == std::vector<std::string>{"composition.count=300",
-                                                        "composition.volume_fractions={ L = 0.9, S = 0.1 }",
-                                                        "material.friction=0.1"});
+  CHECK(points[0].overrides ==
+        std::vector<std::string>{"composition.count=300",
+                                 "composition.volume_fractions={ L = 0.9, S = 0.1 }",
+                                 "material.friction=0.1"});
   CHECK(points[1].overrides.back() == "material.friction=0.5");
   CHECK(points[2].overrides.back() == "material.friction=1");  // integers stay integers
   CHECK(points[3].overrides[1] == "composition.volume_fractions={ L = 0.7, S = 0.3 }");
@@ -49,8 +50,10 @@ values = [0.1, 0.5, 1]
   CHECK(points[4].cells[2] == SweepCell{"material.friction", "0.5"});
 }
 
-TEST_CASE("sweep file: no parameter is one point; strings and booleans round-trip", "[stats][sweep]") {
-  const Sweep one = parse_sweep("scene = \"/abs/s.toml\"\nmethods = [\"dem\"]\nseeds = 1\n", "one.toml", "x");
+TEST_CASE("sweep file: no parameter is one point; strings and booleans round-trip",
+          "[stats][sweep]") {
+  const Sweep one =
+      parse_sweep("scene = \"/abs/s.toml\"\nmethods = [\"dem\"]\nseeds = 1\n", "one.toml", "x");
   CHECK(one.name == "one");
   CHECK(one.scene == std::filesystem::path("/abs/s.toml"));
   REQUIRE(one.points().size() == 1);
@@ -72,6 +75,35 @@ values = [true]
   CHECK(words.points()[0].cells[1].second == "1");
 }
 
+TEST_CASE("sweep file: keys varied together are zipped, not crossed", "[stats][sweep]") {
+  const Sweep s = parse_sweep(R"(scene = "s.toml"
+methods = ["deposition"]
+seeds = 1
+[[parameter]]
+keys = ["composition.volume_fractions", "composition.count"]
+values = [[{ L = 1.0, S = 0.0 }, 500], [{ L = 0.5, S = 0.5 }, 7000]]
+[[parameter]]
+key = "deposition.trials"
+values = [1, 2]
+)",
+                              "zip.toml", ".");
+  const auto points = s.points();
+  REQUIRE(points.size() == 4);  // 2 tuples x 2 trials
+  CHECK(points[2].overrides ==
+        std::vector<std::string>{"composition.volume_fractions={ L = 0.5, S = 0.5 }",
+                                 "composition.count=7000", "deposition.trials=1"});
+  REQUIRE(points[2].cells.size() == 4);
+  CHECK(points[2].cells[2] == SweepCell{"composition.count", "7000"});
+  const auto fails = [](const std::string& text) {
+    CHECK_THROWS_AS(
+        parse_sweep("scene = \"s\"\nmethods = [\"ls\"]\nseeds = 1\n" + text, "z.toml", "."),
+        InputError);
+  };
+  fails("[[parameter]]\nkeys = [\"a.b\", \"c.d\"]\nvalues = [[1]]\n");      // one value short
+  fails("[[parameter]]\nkey = \"a.b\"\nkeys = [\"c.d\"]\nvalues = [1]\n");  // both forms
+  fails("[[parameter]]\nkeys = [\"a.b\", \"a.b\"]\nvalues = [[1, 2]]\n");   // twice
+}
+
 TEST_CASE("sweep file: mistakes name the key", "[stats][sweep]") {
   const auto fails_with = [](const std::string& text, const std::string& needle) {
     try {
@@ -86,14 +118,18 @@ TEST_CASE("sweep file: mistakes name the key", "[stats][sweep]") {
   fails_with("methods = [\"dem\"]\nseeds = 1\n", "'scene'");
   fails_with("scene = \"s\"\nseeds = 1\n", "'methods'");
   fails_with("scene = \"s\"\nmethods = [\"dem\"]\n", "'seeds'");
-  fails_with("scene = \"s\"\nmethods = [\"dem\"]\nseeds = 0\n", "'seeds' must be an integer in [1,");
+  fails_with("scene = \"s\"\nmethods = [\"dem\"]\nseeds = 0\n",
+             "'seeds' must be an integer in [1,");
   fails_with("scene = \"s\"\nmethods = [\"dem\"]\nseeds = 1\nsteps = 3\n", "unknown key 'steps'");
-  fails_with("scene = \"s\"\nmethods = [\"dem\"]\nseeds = 1\n[[parameter]]\nkey = \"a.b\"\nvalues = []\n",
-             "'values' must be a non-empty list");
-  fails_with("scene = \"s\"\nmethods = [\"dem\"]\nseeds = 1\n[[parameter]]\nvalues = [1]\n", "'key'");
-  fails_with("scene = \"s\"\nmethods = [\"dem\"]\nseeds = 1\n[[parameter]]\nkey = \"a.b\"\nvalues = [1]\n"
-             "[[parameter]]\nkey = \"a.b\"\nvalues = [2]\n",
-             "varied twice");
+  fails_with(
+      "scene = \"s\"\nmethods = [\"dem\"]\nseeds = 1\n[[parameter]]\nkey = \"a.b\"\nvalues = []\n",
+      "'values' must be a non-empty list");
+  fails_with("scene = \"s\"\nmethods = [\"dem\"]\nseeds = 1\n[[parameter]]\nvalues = [1]\n",
+             "'key'");
+  fails_with(
+      "scene = \"s\"\nmethods = [\"dem\"]\nseeds = 1\n[[parameter]]\nkey = \"a.b\"\nvalues = [1]\n"
+      "[[parameter]]\nkey = \"a.b\"\nvalues = [2]\n",
+      "varied twice");
   fails_with("scene = \"s\"\nmethods = [\"dem\"\n", "bad.toml (line");
   CHECK_THROWS_AS(load_sweep("/nonexistent/sweep.toml"), InputError);
 }

@@ -46,7 +46,8 @@ TEST_CASE("quantiles by hand: type 7 interpolation", "[stats][validation]") {
   CHECK_THAT(stats::quantile(x, 0.9), WithinRel(3.7, tol::round_off));
   CHECK(stats::quantile(x, 1.0) == 4.0);
   // {10, 20, 40}: p = 0.6: h = 1.2 → 20 + 0.2·20 = 24.
-  CHECK_THAT(stats::quantile(std::vector<double>{40, 10, 20}, 0.6), WithinRel(24.0, tol::round_off));
+  CHECK_THAT(stats::quantile(std::vector<double>{40, 10, 20}, 0.6),
+             WithinRel(24.0, tol::round_off));
 }
 
 TEST_CASE("bootstrap CI covers a known mean about 95% of the time", "[stats][validation]") {

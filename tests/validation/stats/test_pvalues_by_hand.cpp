@@ -54,7 +54,8 @@ TEST_CASE("Welch by hand: unequal variances and sizes, df = 5", "[stats][validat
   //   (2/π)[θ + sinθ cosθ (1 + (2/3) cos²θ)]. tan θ = 1.8, cos²θ = 1/(1 + 3.24) = 1/4.24,
   //   sinθ cosθ = tanθ cos²θ = 1.8/4.24, so p = 1 − (2/π)[atan 1.8 + (1.8/4.24)(1 +
   //   (2/3)/4.24)] = 0.0100716236...
-  const auto r = stats::welch_test(std::vector<double>{0, 2}, std::vector<double>{4, 8, 10, 12, 16});
+  const auto r =
+      stats::welch_test(std::vector<double>{0, 2}, std::vector<double>{4, 8, 10, 12, 16});
   CHECK_THAT(r.t, WithinRel(-9.0 / std::sqrt(5.0), tol::round_off));
   CHECK_THAT(r.df, WithinRel(5.0, tol::round_off));
   const double pi = std::acos(-1.0);
@@ -97,8 +98,8 @@ TEST_CASE("KS by hand: n = m, the reflection formula", "[stats][validation]") {
   // n = 5: x = {1, 2, 3, 6, 8}, y = {4, 5, 7, 9, 10}: after 3 the ECDFs are (3/5, 0) and
   //   never differ by more (at 6: 4/5 − 2/5; at 8: 5/5 − 3/5), so D = 3/5, k = 3:
   //   p = 2·[C(10, 2) − C(10, −1)]/C(10, 5) = 2·45/252 = 0.357142857...
-  const auto f = stats::ks_test(std::vector<double>{1, 2, 3, 6, 8},
-                                std::vector<double>{4, 5, 7, 9, 10});
+  const auto f =
+      stats::ks_test(std::vector<double>{1, 2, 3, 6, 8}, std::vector<double>{4, 5, 7, 9, 10});
   CHECK_THAT(f.d, WithinRel(0.6, tol::round_off));
   CHECK_THAT(f.p, WithinRel(90.0 / 252.0, p_tol));
   // n = 5, k = 2 (D = 2/5): 2·[C(10, 3) − C(10, 1) + C(10, −1)]/252 = 2·(120 − 10)/252.
