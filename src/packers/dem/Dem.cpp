@@ -7,6 +7,8 @@
 // doi:10.1016/S0032-5910(01)00520-4, half-step leap-frog, zoning + neighbour lists).
 #include "packers/dem/Dem.hpp"
 
+#include "geometry/PackingFractions.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -38,25 +40,11 @@ bool outside(const Container& c, const Vec3& x, double ceiling) {
   return false;
 }
 
-// The method's own packing fraction: solid volume over the vessel volume up to the fill
-// height, the mean top (z + r) of the beads within one largest diameter of the highest top
-// (the paper's "average z position for particles in the top layer").
+// The method's own packing fraction is the global one (the paper's: solid volume over the
+// vessel up to the mean top of the top layer), with the one definition in geometry/.
 double own_packing_fraction(const Packing& p) {
   if (p.size() == 0) return 0.0;
-  double highest = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) highest = std::max(highest, p.x[i].z() + p.r[i]);
-  const double band = 2.0 * p.max_radius();
-  double sum = 0.0;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double top = p.x[i].z() + p.r[i];
-    if (top >= highest - band) {
-      sum += top;
-      ++n;
-    }
-  }
-  const double fill = sum / static_cast<double>(n);
-  return p.solid_volume() / p.container.volume_below(fill);
+  return p.solid_volume() / p.container.volume_below(fill_height(p));
 }
 
 }  // namespace
@@ -178,6 +166,7 @@ RunResult run_dem(const Scene& scene, std::uint64_t seed, Progress& progress) {
   info.method = "dem";
   info.wall_s = seconds_since(t0);
   info.packing_fraction = own_packing_fraction(packing);
+  info.set("packing_fraction_kind", std::string("global"));
   const auto [max_rel, mean_rel] = solver.overlap_figures();
   info.max_overlap_rel = max_rel;
   info.particles_lost = 0;

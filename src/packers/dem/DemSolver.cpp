@@ -43,6 +43,7 @@ Walls make_walls(const Container& c) {
 template <class Normal, bool Tangential, bool Rolling, class Walls, bool Periodic>
 struct Kernel {
   static void advance(DemSolver& s, std::int64_t steps) {
+    using PairOut = DemSolver::PairOut;
     const ContactModel& model = s.m_config.model;
     const Normal normal = make_normal<Normal>(model);
     const TangentialSpring tangential{{model.friction}};
@@ -74,9 +75,7 @@ struct Kernel {
       const std::uint32_t* off = H.list.offsets.data();
       const std::uint32_t* nb = H.list.neighbors.data();
       Vec3* shear = H.pair_shear.data();
-      Vec3* pf = s.m_pair_force.data();
-      Vec3* pc = s.m_pair_cross.data();
-      Vec3* pr = s.m_pair_roll.data();
+      PairOut* out = s.m_pair_out.data();
       std::uint8_t* touching = s.m_pair_touching.data();
 
       // 1. Pair forces, each pair once, into its own list slot.
@@ -92,13 +91,16 @@ struct Kernel {
           const double rsum = ri + r[j];
           const double dist2 = d.squaredNorm();
           if (dist2 >= rsum * rsum) {
-            if constexpr (Tangential) {
-              if (touching[p]) shear[p].setZero();  // the contact has ended: its spring is gone
+            if (touching[p]) {
+              // The contact has ended: its spring is gone and its slot sums as zero.
+              if constexpr (Tangential) shear[p].setZero();
+              out[p] = PairOut{};
+              touching[p] = 0;
             }
-            touching[p] = 0;
             continue;
           }
           touching[p] = 1;
+          PairOut& o = out[p];
           const double dist = std::sqrt(dist2);
           const Vec3 nrm = d * (1.0 / dist);
           const Vec3 v_rel = v[i] - v[j] + (ri * w[i] + r[j] * w[j]).cross(nrm);
@@ -110,12 +112,12 @@ struct Kernel {
             const Vec3 v_t = v_rel - rate * nrm;
             const Vec3 ft = tangential.evaluate(shear[p], nrm, v_t, nr, dt);
             f += ft;
-            pc[p] = nrm.cross(ft);
+            o.cross = nrm.cross(ft);
           }
           if constexpr (Rolling) {
-            pr[p] = rolling.evaluate(nrm, w[i] - w[j], geo.r_eff, nr.force, inv_i[i] + inv_i[j], dt);
+            o.roll = rolling.evaluate(nrm, w[i] - w[j], geo.r_eff, nr.force, inv_i[i] + inv_i[j], dt);
           }
-          pf[p] = f;
+          o.force = f;
         }
       }
 
@@ -136,20 +138,19 @@ struct Kernel {
         Vec3 f = Vec3::Zero();
         Vec3 cross_sum = Vec3::Zero();
         Vec3 torque = Vec3::Zero();
-        // Entries not touching hold stale values: skipped (the sum in list order stays the
-        // same whatever the skin, as the rebuild test checks).
+        // Entries not touching hold zeros (adding them changes no bit: the rebuild test
+        // checks the sums are the same whatever the skin).
         for (std::uint32_t p = off[i]; p < off[i + 1]; ++p) {
-          if (!touching[p]) continue;
-          f += pf[p];
-          if constexpr (Tangential) cross_sum += pc[p];
-          if constexpr (Rolling) torque += pr[p];
+          const PairOut& o = out[p];
+          f += o.force;
+          if constexpr (Tangential) cross_sum += o.cross;
+          if constexpr (Rolling) torque += o.roll;
         }
         for (std::uint32_t k = roff[i]; k < roff[i + 1]; ++k) {
-          const std::uint32_t p = rent[k];
-          if (!touching[p]) continue;
-          f -= pf[p];
-          if constexpr (Tangential) cross_sum += pc[p];
-          if constexpr (Rolling) torque -= pr[p];
+          const PairOut& o = out[rent[k]];
+          f -= o.force;
+          if constexpr (Tangential) cross_sum += o.cross;
+          if constexpr (Rolling) torque -= o.roll;
         }
         const double ri = r[i];
         const Vec3 xi = xw[i];
@@ -321,14 +322,10 @@ void DemSolver::rebuild() {
     m_old_list.offsets.assign(1, 0);
     m_old_list.neighbors.clear();
   }
-  m_pair_force.resize(entries);
-  // Whether each entry touched at the last step: a handed-over spring means it did.
-  m_pair_touching.resize(entries);
-  for (std::size_t p = 0; p < entries; ++p) {
-    m_pair_touching[p] = H.pair_shear[p].squaredNorm() > 0.0 ? 1 : 0;
-  }
-  m_pair_cross.resize(entries, Vec3::Zero());
-  m_pair_roll.resize(entries, Vec3::Zero());
+  // Slots start at zero. Every entry starts as "touching", so that the first step that finds
+  // it apart clears its handed-over spring (a flag of 0 would leave a stale spring behind).
+  m_pair_out.assign(entries, PairOut{});
+  m_pair_touching.assign(entries, 1);
   H.x_at_build = P.x;
   m_needs_rebuild = false;
 }

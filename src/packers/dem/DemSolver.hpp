@@ -89,12 +89,16 @@ class DemSolver {
   void (*m_advance)(DemSolver&, std::int64_t) = nullptr;
   StepFigures m_figures;
 
-  // Scratch (not state): per list entry, the force on i, n × F_t and the rolling torque on i;
+  // Scratch (not state): per list entry, the force on i, n × F_t and the rolling torque on i
+  // (together, so that a particle's gather touches one place per entry);
   // the reverse index (entries where a particle is the second of the pair); the previous
   // list and springs for the history hand-over.
-  std::vector<Vec3> m_pair_force;
-  std::vector<Vec3> m_pair_cross;
-  std::vector<Vec3> m_pair_roll;
+  struct PairOut {
+    Vec3 force = Vec3::Zero();  // on i, N
+    Vec3 cross = Vec3::Zero();  // n × F_t, N
+    Vec3 roll = Vec3::Zero();   // rolling torque on i, N m
+  };
+  std::vector<PairOut> m_pair_out;  // one cache line or so per entry: the gather reads one
   std::vector<std::uint8_t> m_pair_touching;
   std::vector<std::uint32_t> m_rev_offsets;
   std::vector<std::uint32_t> m_rev_entries;
