@@ -61,6 +61,11 @@ bool agrees(double a, double b) {
 
 }  // namespace
 
+double ks_smallest_p(std::size_t n, std::size_t m) {
+  if (n * m > ks_exact_limit) return 0.0;  // large samples: far below any alpha in use
+  return ks_exact_p(n, m, n * m);
+}
+
 RegressResult regress(const Reference& reference, const GroupedSamples& runs, double alpha) {
   if (!(alpha > 0.0 && alpha < 1.0)) {
     throw InputError("alpha " + format_value(alpha) + " is not in (0, 1)");
@@ -120,7 +125,11 @@ RegressResult regress(const Reference& reference, const GroupedSamples& runs, do
         add_p(v.welch_p);
         if (!ref.samples.empty()) {
           v.ks_p = ks_test(values, ref.samples).p;
-          add_p(v.ks_p);
+          // With few runs KS cannot reach alpha at all (its smallest p, for fully separated
+          // samples, is 2/C(n+m, n): 0.1 for 3 runs a side). Such a test could never
+          // reject; leaving it out of the family depends on the sample sizes only, not on
+          // the data, so Holm's guarantee holds and the mean test keeps its power.
+          if (ks_smallest_p(values.size(), ref.samples.size()) <= alpha) add_p(v.ks_p);
         }
       }
       result.verdicts.push_back(std::move(v));

@@ -17,9 +17,11 @@
 // that leaves the mean alone. Both p-values of every metric of every group go into one
 // Holm–Bonferroni step-down correction (Holm 1979, Scand. J. Statist. 6, 65–70), which
 // keeps the chance of flagging any unchanged metric at most alpha, whatever the dependence
-// between the tests. A metric is significant when either of its adjusted p-values is at most
-// alpha. A metric (or a group) in the reference but absent from the new runs is a failure
-// too; a metric only in the new runs is listed and not tested.
+// between the tests. A KS test that cannot reach alpha at its sample sizes (smallest
+// attainable p 2/C(n+m, n) > alpha, e.g. fewer than 5 runs a side at alpha 0.01) is
+// reported but left out of the correction. A metric is significant when either of its
+// adjusted p-values is at most alpha. A metric (or a group) in the reference but absent from the
+// new runs is a failure too; a metric only in the new runs is listed and not tested.
 #pragma once
 
 #include <cstddef>
@@ -76,6 +78,10 @@ struct RegressResult {
 
 /// Tests `runs` against `reference` at family-wise level `alpha` (0 < alpha < 1).
 RegressResult regress(const Reference& reference, const GroupedSamples& runs, double alpha);
+
+/// The smallest p-value the two-sample KS test can give for sizes n and m: that of fully
+/// separated samples, 2/C(n+m, n) (the two orders x…xy…y and y…yx…x of C(n+m, n)).
+double ks_smallest_p(std::size_t n, std::size_t m);
 
 /// Holm–Bonferroni adjusted p-values of `p` (same order): p_adj(k) = max_{j<=k} min(1,
 /// (m − j)·p_(j)) over the ascending order p_(0) <= p_(1) <= ... of m values.

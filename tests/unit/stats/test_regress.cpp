@@ -57,6 +57,20 @@ TEST_CASE("regress: a changed constant, a missing metric and a missing group fai
   CHECK(f[1]->test == "missing");
 }
 
+TEST_CASE("regress: a KS test that cannot reach alpha stays out of the correction", "[stats]") {
+  // 2/C(6, 3) = 0.1 for 3 runs a side; 2/C(10, 5) = 2/252 = 0.0079 for 5.
+  CHECK_THAT(stats::ks_smallest_p(3, 3), WithinRel(0.1, 1e-9));
+  CHECK_THAT(stats::ks_smallest_p(5, 5), WithinRel(2.0 / 252.0, 1e-9));
+  stats::GroupedSamples three;
+  three["ls"]["phi"] = {0.64, 0.65, 0.66};
+  const auto r3 = stats::regress(stats::make_reference(three), three, 0.01);
+  CHECK(r3.tests == 1);              // Welch only
+  CHECK(r3.verdicts[0].ks_p > 0.0);  // still reported
+  stats::GroupedSamples five;
+  five["ls"]["phi"] = {0.64, 0.65, 0.66, 0.63, 0.67};
+  CHECK(stats::regress(stats::make_reference(five), five, 0.01).tests == 2);
+}
+
 TEST_CASE("regress: one new run against a reference uses the prediction test", "[stats]") {
   stats::GroupedSamples runs;
   runs["deposition"]["phi"] = {0.58, 0.59, 0.60, 0.57, 0.58, 0.59};
