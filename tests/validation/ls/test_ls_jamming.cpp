@@ -108,6 +108,14 @@ TEST_CASE("ls: the same seed gives the same packing, another seed another", "[ls
   const RunResult c = run_ls(scene, 6, progress);
   REQUIRE(a.packing == b.packing);
   REQUIRE(!(a.packing == c.packing));
+  // From 4096 spheres on, the run re-sorts them in memory (a new engine from the plain-data
+  // state) as φ grows: that too must be deterministic.
+  Scene big = periodic_scene(5000, 1e-1);
+  big.ls.max_pressure = 1e3;
+  const RunResult d = run_ls(big, 5, progress);
+  const RunResult e = run_ls(big, 5, progress);
+  REQUIRE(d.packing == e.packing);
+  check_hard_packing(d);
 }
 
 TEST_CASE("ls: the container boundary packs the scene's cylinder near nominal size", "[ls][validation]") {
