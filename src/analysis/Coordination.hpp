@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "analysis/Contacts.hpp"
-#include "analysis/Region.hpp"
+#include "geometry/Region.hpp"
 #include "core/Packing.hpp"
 
 namespace beadpack {

@@ -2,44 +2,17 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// Packing fractions as the paper measures them (Hassan et al., DEM packing of porogen beads,
-// §2: global fraction from the height of the top layer, and a smaller "sensor" region away
-// from the walls).
+// The packing fractions of the analysis: the one definition lives in geometry/PackingFractions
+// (the packers report their own figure with it); this adds the scene's settings.
 
-#include <cstddef>
-
-#include "analysis/Region.hpp"
-#include "core/Packing.hpp"
+#include "geometry/PackingFractions.hpp"
 #include "scene/Scene.hpp"
 
 namespace beadpack {
 
-/// The bed height: the mean top (z + r) of the top layer, the spheres whose top lies less
-/// than one largest diameter below the highest top, m (strictly less, so that the layer
-/// below a crystal's top layer does not count). A box periodic along z has no free surface:
-/// its height is lz. 0 for an empty packing.
-double fill_height(const Packing& packing);
-
-/// The sensor region: inset from the wall by `inset.wall`, from the base by `inset.base` and
-/// from the fill height by `inset.top` largest-bead diameters. Periodic box axes are not
-/// inset (the whole period is measured), so a fully periodic box's sensor is the whole box.
-/// Throws InputError when the insets leave nothing.
-Region sensor_region(const Packing& packing, const AnalysisSettings::SensorInset& inset,
-                     double fill_height);
-
-/// Exact solid volume of the packing inside `region`, m³ (closed-form sphere ∩ region volumes).
-double solid_volume_in(const Packing& packing, const Region& region);
-
-/// The two packing fractions and what they were measured on.
-struct PackingFractions {
-  double global = 0.0;       ///< solid volume over the vessel volume up to the fill height
-  double sensor = 0.0;       ///< solid volume inside the sensor over the sensor volume
-  double fill_height = 0.0;  ///< m
-  Region sensor_region;
-  std::size_t sensor_particles = 0;  ///< centres inside the sensor
-};
-
-PackingFractions compute_packing_fractions(const Packing& packing,
-                                           const AnalysisSettings::SensorInset& inset);
+/// The scene's analysis.sensor_inset as the geometry takes it.
+inline RegionInset region_inset(const AnalysisSettings::SensorInset& inset) {
+  return {inset.wall, inset.base, inset.top};
+}
 
 }  // namespace beadpack

@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include "analysis/Region.hpp"
+#include "geometry/Region.hpp"
 #include "core/Packing.hpp"
 
 namespace beadpack {

@@ -16,7 +16,7 @@
 #include "core/Errors.hpp"
 #include "core/Invariants.hpp"
 #include "packers/deposition/Depositor.hpp"
-#include "packers/deposition/SensorFraction.hpp"
+#include "geometry/PackingFractions.hpp"
 #include "scene/Population.hpp"
 
 namespace beadpack {
@@ -199,11 +199,22 @@ RunResult run_deposition(const Scene& scene, std::uint64_t seed, Progress& progr
       ++unstable;
     }
   }
-  const SensorFraction sensor = sensor_fraction(packing, scene.analysis.sensor_inset);
+  // The method's own φ is the analysis' sensor figure (one definition, geometry/); a bed too
+  // thin for a sensor falls back to the global figure.
+  const auto& inset = scene.analysis.sensor_inset;
+  const double bed_top = fill_height(packing);
+  double phi = 0.0;
+  bool global = false;
+  try {
+    phi = compute_packing_fractions(packing, RegionInset{inset.wall, inset.base, inset.top}).sensor;
+  } catch (const InputError&) {
+    global = true;
+    phi = packing.solid_volume() / packing.container.volume_below(bed_top);
+  }
 
   RunInfo& info = result.info;
   info.method = "deposition";
-  info.packing_fraction = sensor.phi;
+  info.packing_fraction = phi;
   info.max_overlap_rel = max_overlap_rel(packing);
   info.particles_lost = 0;
   const auto n = static_cast<double>(packing.size());
@@ -212,8 +223,8 @@ RunResult run_deposition(const Scene& scene, std::uint64_t seed, Progress& progr
   info.set("spheres_per_cpu_s", place_cpu_s > 0.0 ? n / place_cpu_s : 0.0);
   info.set("unstable_count", unstable);
   info.set("mean_supports", n > 0 ? static_cast<double>(supports_total) / n : 0.0);
-  info.set("packing_fraction_kind", std::string(sensor.global ? "global" : "sensor"));
-  info.set("bed_top", sensor.bed_top);
+  info.set("packing_fraction_kind", std::string(global ? "global" : "sensor"));
+  info.set("bed_top", bed_top);
   info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   progress.finish();
   return result;

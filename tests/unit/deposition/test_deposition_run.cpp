@@ -9,7 +9,6 @@
 #include "core/Errors.hpp"
 #include "core/Invariants.hpp"
 #include "packers/deposition/Deposition.hpp"
-#include "packers/deposition/SensorFraction.hpp"
 #include "support/Tolerances.hpp"
 
 using namespace beadpack;
@@ -28,28 +27,6 @@ Scene mono_box(std::size_t count, Vec3 size, std::array<bool, 3> periodic) {
 }
 
 }  // namespace
-
-TEST_CASE("the sensor fraction of a simple cubic lattice is pi/6", "[deposition]") {
-  // Spacing d = 1 mm, 10 × 10 per layer in a box periodic in x, y; 20 layers: bed top 20 d,
-  // sensor [2 d, 18 d] (insets 2 and 2 largest diameters) holds 16 whole layers of cells, so
-  // its solid fraction is that of the lattice, π/6, whatever the cut through the spheres.
-  Packing p;
-  const double d = 1e-3;
-  p.container = Container::box(Vec3(10 * d, 10 * d, 40 * d), {true, true, false});
-  p.species_names = {"L"};
-  for (int k = 0; k < 20; ++k)
-    for (int j = 0; j < 10; ++j)
-      for (int i = 0; i < 10; ++i)
-        p.add(Vec3((i + 0.5) * d, (j + 0.5) * d, (k + 0.5) * d), 0.5 * d, 0);
-  AnalysisSettings::SensorInset inset;
-  inset.wall = 1.0;
-  inset.base = 2.0;
-  inset.top = 2.0;
-  const SensorFraction f = sensor_fraction(p, inset);
-  CHECK_FALSE(f.global);
-  CHECK_THAT(f.bed_top, WithinAbs(20 * d, tol::round_off * d));
-  CHECK_THAT(f.phi, WithinAbs(std::numbers::pi / 6, tol::round_off));
-}
 
 TEST_CASE("deposition refuses scenes it cannot pack, naming the key", "[deposition]") {
   SilentProgress quiet;

@@ -35,7 +35,7 @@ void require_all(const CountStats& s, double cn) {
 }
 
 CountStats coordination_at(const Packing& p, double gap, bool exact = false) {
-  const auto f = compute_packing_fractions(p, AnalysisSettings::SensorInset{});
+  const auto f = compute_packing_fractions(p, RegionInset{});
   return compute_coordination(p, find_contacts(p, gap), f.sensor_region, exact).all;
 }
 }  // namespace
@@ -44,7 +44,7 @@ TEST_CASE("FCC: CN 12 inside, sensor fraction pi/sqrt(18)", "[analysis][validati
   const double fcc = pi / std::sqrt(18.0);
   SECTION("periodic: the sensor is the whole box") {
     const Packing p = periodic_lattice(Lattice::FaceCentred, {4, 4, 4}, d);
-    const auto f = compute_packing_fractions(p, AnalysisSettings::SensorInset{});
+    const auto f = compute_packing_fractions(p, RegionInset{});
     REQUIRE_THAT(f.sensor, WithinRel(fcc, tol::round_off));
     REQUIRE_THAT(f.global, WithinRel(fcc, tol::round_off));
     REQUIRE(f.sensor_particles == p.size());
@@ -63,7 +63,7 @@ TEST_CASE("FCC: CN 12 inside, sensor fraction pi/sqrt(18)", "[analysis][validati
     const Region cells = Region::box(lo, lo + Vec3(3 * a, 2 * a, 3 * a));
     REQUIRE_THAT(solid_volume_in(p, cells) / cells.volume(), WithinRel(fcc, tol::geometry));
     // The settings' sensor does not align with cells: φ only approaches the bulk value.
-    const auto f = compute_packing_fractions(p, AnalysisSettings::SensorInset{});
+    const auto f = compute_packing_fractions(p, RegionInset{});
     REQUIRE_THAT(f.sensor, WithinRel(fcc, 0.03));
   }
 }
@@ -75,7 +75,7 @@ TEST_CASE("BCC: CN 8 at contact, 14 once the gap passes (2/sqrt(3) - 1) d",
   require_all(coordination_at(p, 0.0), 8);
   require_all(coordination_at(p, 0.999 * second), 8);
   require_all(coordination_at(p, 1.001 * second), 14);
-  const auto f = compute_packing_fractions(p, AnalysisSettings::SensorInset{});
+  const auto f = compute_packing_fractions(p, RegionInset{});
   REQUIRE_THAT(f.sensor, WithinRel(pi * std::sqrt(3.0) / 8.0, tol::round_off));
 }
 
@@ -87,7 +87,7 @@ TEST_CASE("simple cubic: CN 6, fraction pi/6", "[analysis][validation]") {
   }
   SECTION("closed block: sensor faces fall between layers, so the fraction is exact") {
     const Packing p = lattice_block(Lattice::SimpleCubic, {8, 8, 9}, d);
-    const auto f = compute_packing_fractions(p, AnalysisSettings::SensorInset{});
+    const auto f = compute_packing_fractions(p, RegionInset{});
     REQUIRE_THAT(f.fill_height, WithinRel(9 * d, tol::round_off));
     REQUIRE_THAT(f.sensor, WithinRel(pi / 6.0, tol::geometry));
     REQUIRE_THAT(f.global, WithinRel(pi / 6.0, tol::round_off));

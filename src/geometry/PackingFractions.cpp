@@ -3,7 +3,7 @@
 // Global and sensor packing fractions: Hassan et al., DEM packing of NaCl porogen beads for
 // replicated porous metals (see ../shared/seed), §2 — the fill height from the top layer,
 // the sensor away from the walls. Sphere ∩ sensor volumes are exact (geometry/SphereVolumes).
-#include "analysis/Fractions.hpp"
+#include "geometry/PackingFractions.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -33,7 +33,7 @@ double fill_height(const Packing& packing) {
   return sum / static_cast<double>(count);
 }
 
-Region sensor_region(const Packing& packing, const AnalysisSettings::SensorInset& inset,
+Region sensor_region(const Packing& packing, const RegionInset& inset,
                      double height) {
   const Container& c = packing.container;
   const double d = 2.0 * packing.max_radius();
@@ -73,7 +73,7 @@ double solid_volume_in(const Packing& packing, const Region& region) {
 }
 
 PackingFractions compute_packing_fractions(const Packing& packing,
-                                           const AnalysisSettings::SensorInset& inset) {
+                                           const RegionInset& inset) {
   PackingFractions f;
   f.fill_height = fill_height(packing);
   const Container& c = packing.container;

@@ -1,6 +1,6 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
-#include "analysis/Region.hpp"
+#include "geometry/Region.hpp"
 
 #include <cmath>
 #include <numbers>
