@@ -49,6 +49,8 @@ foreach(kind unit conformance validation)
     if(area STREQUAL "app" OR area STREQUAL "packers" OR kind STREQUAL "conformance")
       add_dependencies(${target} beadpack)  # these tests run the executable
     endif()
-    catch_discover_tests(${target} TEST_PREFIX "${kind}/${area}: " PROPERTIES TIMEOUT 900)
+    # --warn NoTests: a name filter that matches nothing (a renamed test) fails loudly.
+    catch_discover_tests(${target} TEST_PREFIX "${kind}/${area}: " EXTRA_ARGS --warn NoTests
+      PROPERTIES TIMEOUT 900)
   endforeach()
 endforeach()

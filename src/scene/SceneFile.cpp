@@ -243,7 +243,9 @@ class TableReader {
     if (rule == "in [0, 1]") return v >= 0.0 && v <= 1.0;
     if (rule == "in (-1, 0.5)") return v > -1.0 && v < 0.5;
     if (rule == "in [0, 180]") return v >= 0.0 && v <= 180.0;
-    if (rule == "in (0, 0.6]") return v > 0.0 && v <= 0.6;
+    if (rule == "> 1") return v > 1.0;  // a reduced pressure: 1 is the ideal gas
+    // A random start must be reachable by sequential placement (RSA jams near 0.38).
+    if (rule == "in (0, 0.45]") return v > 0.0 && v <= 0.45;
     return true;
   }
 
@@ -443,9 +445,9 @@ LsSettings read_ls(const toml::table& table, const std::string& origin) {
                    ? LsSettings::Boundary::Container
                    : LsSettings::Boundary::Periodic;
   l.growth_rate = t.number("growth_rate", l.growth_rate, "> 0");
-  l.max_pressure = t.number("max_pressure", l.max_pressure, "> 0");
+  l.max_pressure = t.number("max_pressure", l.max_pressure, "> 1");
   l.max_collision_rate = t.number("max_collision_rate", l.max_collision_rate, "> 0");
-  l.initial_fraction = t.number("initial_fraction", l.initial_fraction, "in (0, 0.6]");
+  l.initial_fraction = t.number("initial_fraction", l.initial_fraction, "in (0, 0.45]");
   t.finish();
   return l;
 }

@@ -446,6 +446,8 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, con
   info.method = "ls";
   info.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   info.packing_fraction = engine->packing_fraction();
+  // Jammed under the lid (or in the periodic box): the solid over the whole container.
+  info.set("packing_fraction_kind", std::string("container"));
   info.max_overlap_rel = max_overlap_rel(out);
   info.particles_lost = 0;
   info.set("events", static_cast<std::int64_t>(final_state.events));

@@ -29,7 +29,7 @@ TEST_CASE("components of a small graph", "[analysis]") {
                               ring)[0] == 0);
 }
 
-TEST_CASE("a column of spheres spans; the species network sees its own contacts only",
+TEST_CASE("a column of spheres spans / the species network sees its own contacts only",
           "[analysis]") {
   Packing p;
   p.container = Container::box(Vec3(0.01, 0.01, 0.02));

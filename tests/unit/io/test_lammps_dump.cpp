@@ -127,7 +127,7 @@ TEST_CASE("LAMMPS dump: columns in any order, unwrapped, without id or type", "[
   CHECK(p.species_names == std::vector<std::string>{"1"});
 }
 
-TEST_CASE("LAMMPS dump: scaled coordinates go through the box bounds; diameter halves", "[io]") {
+TEST_CASE("LAMMPS dump: scaled coordinates go through the box bounds / diameter halves", "[io]") {
   test::files::TempDir dir;
   test::files::write_text(
       dir / "s.dump",
@@ -149,7 +149,7 @@ TEST_CASE("LAMMPS dump: scaled coordinates go through the box bounds; diameter h
   CHECK(p.species == std::vector<std::uint16_t>{1, 0});
 }
 
-TEST_CASE("LAMMPS dump: the last of several frames; UNITS and TIME sections skipped", "[io]") {
+TEST_CASE("LAMMPS dump: the last of several frames / UNITS and TIME sections skipped", "[io]") {
   test::files::TempDir dir;
   const std::string frame1 =
       "ITEM: UNITS\nsi\nITEM: TIME\n0.5\nITEM: TIMESTEP\n100\nITEM: NUMBER OF ATOMS\n1\n"

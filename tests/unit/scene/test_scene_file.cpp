@@ -97,7 +97,7 @@ TEST_CASE("a scene written back out parses to the same Scene", "[scene]") {
   REQUIRE(parse_scene(scene_to_toml(box), "written.toml") == box);
 }
 
-TEST_CASE("--set overrides keys with the same validation", "[scene]") {
+TEST_CASE("set overrides (--set) change keys with the same validation", "[scene]") {
   const Scene s = parse_scene(base_scene, "ok.toml",
                               {"material.friction=0.4", "container.diameter=0.018",
                                "ls.boundary=periodic", "species.S.density=2000",
@@ -143,6 +143,8 @@ TEST_CASE("bad scenes are refused with the offending key in the message", "[scen
       {"restitution = 0.5", "restitution = 0.5\n[dem]\nallow_unstable = 1", "dem.allow_unstable"},
       {"restitution = 0.5", "restitution = 0.5\n[ls]\nboundary = \"walls\"", "ls.boundary"},
       {"restitution = 0.5", "restitution = 0.5\n[deposition]\ntrials = 0", "deposition.trials"},
+      {"restitution = 0.5", "restitution = 0.5\n[ls]\ninitial_fraction = 0.5", "ls.initial_fraction"},
+      {"restitution = 0.5", "restitution = 0.5\n[ls]\nmax_pressure = 0.5", "ls.max_pressure"},
       {"restitution = 0.5", "restitution = 0.5\n[analysis]\ngap = -1e-6", "analysis.gap"},
       {"restitution = 0.5", "restitution = 0.5\n[analysis]\ncapillary = { contact_angle = 200.0 }", "analysis.capillary.contact_angle"},
       {"restitution = 0.5", "restitution = 0.5\n[fluid]\nviscosity = 1e-3", "fluid"},

@@ -9,7 +9,7 @@
 
 using namespace beadpack;
 
-TEST_CASE("bootstrap: one seed gives one interval; another seed another", "[stats]") {
+TEST_CASE("bootstrap: one seed gives one interval / another seed another", "[stats]") {
   const std::vector<double> x{1.2, 3.4, 2.2, 5.1, 4.4, 0.7, 2.9, 3.3};
   stats::BootstrapOptions o;
   o.resamples = 500;
@@ -28,7 +28,7 @@ TEST_CASE("bootstrap: one seed gives one interval; another seed another", "[stat
   CHECK(a.high > stats::mean(x));
 }
 
-TEST_CASE("bootstrap: a constant sample has a zero-width interval; bad options refused",
+TEST_CASE("bootstrap: a constant sample has a zero-width interval / bad options refused",
           "[stats]") {
   const std::vector<double> x{2.0, 2.0, 2.0};
   const auto i = stats::bootstrap_mean_ci(x);

@@ -33,7 +33,7 @@ TEST_CASE("Welch: symmetric in its samples, shift-invariant, p in [0, 1]", "[sta
   CHECK_THAT(stats::welch_test(a2, b2).p, WithinRel(ab.p, 1e-10));
 }
 
-TEST_CASE("Welch: identical samples give p = 1; constants compare exactly", "[stats]") {
+TEST_CASE("Welch: identical samples give p = 1 / constants compare exactly", "[stats]") {
   const std::vector<double> a{1.0, 2.0, 3.0};
   CHECK_THAT(stats::welch_test(a, a).p, WithinRel(1.0, tol::round_off));
   const std::vector<double> c1{5.0, 5.0, 5.0};
@@ -59,7 +59,7 @@ TEST_CASE("prediction test: a value at the reference mean has p = 1", "[stats]")
   CHECK_THROWS_AS(stats::prediction_test(1, 10.0, 0.0, 10.0), InputError);
 }
 
-TEST_CASE("KS: D is symmetric and tie-aware; p = 1 for identical samples", "[stats]") {
+TEST_CASE("KS: D is symmetric and tie-aware / p = 1 for identical samples", "[stats]") {
   const std::vector<double> a{1, 2, 2, 3};
   const auto same = stats::ks_test(a, a);
   CHECK(same.d == 0.0);

@@ -29,7 +29,7 @@ TEST_CASE("summarize: mean, sd with divisor n-1, standard error", "[stats]") {
   CHECK_THAT(s.mean - s.ci_low, WithinRel(s.ci_high - s.mean, tol::round_off));
 }
 
-TEST_CASE("summarize: one value has sd 0 and a degenerate interval; none gives n = 0", "[stats]") {
+TEST_CASE("summarize: one value has sd 0 and a degenerate interval / none gives n = 0", "[stats]") {
   const std::vector<double> one{3.5};
   const stats::Summary s = stats::summarize(one);
   CHECK(s.n == 1);

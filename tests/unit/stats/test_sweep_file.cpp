@@ -50,7 +50,7 @@ values = [0.1, 0.5, 1]
   CHECK(points[4].cells[2] == SweepCell{"material.friction", "0.5"});
 }
 
-TEST_CASE("sweep file: no parameter is one point; strings and booleans round-trip",
+TEST_CASE("sweep file: no parameter is one point / strings and booleans round-trip",
           "[stats][sweep]") {
   const Sweep one =
       parse_sweep("scene = \"/abs/s.toml\"\nmethods = [\"dem\"]\nseeds = 1\n", "one.toml", "x");
