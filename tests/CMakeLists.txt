@@ -9,10 +9,12 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-add_library(beadpack_test_support INTERFACE)
-target_include_directories(beadpack_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(beadpack_test_support INTERFACE Catch2::Catch2 beadpack_core)
-target_compile_definitions(beadpack_test_support INTERFACE
+# Compiled once (Catch2's main included) and linked into every test binary.
+add_library(beadpack_test_support STATIC ${support_sources} ${CMAKE_CURRENT_SOURCE_DIR}/catch_main.cpp)
+target_include_directories(beadpack_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(beadpack_test_support PUBLIC Catch2::Catch2 beadpack_core
+  PRIVATE beadpack_warnings)
+target_compile_definitions(beadpack_test_support PUBLIC
   BEADPACK_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BEADPACK_BINARY="${CMAKE_BINARY_DIR}/beadpack"
   BEADPACK_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 
@@ -42,8 +44,7 @@ foreach(kind unit conformance validation)
       continue()
     endif()
     set(target test_${kind}_${area})
-    add_executable(${target} ${sources} ${support_sources}
-      ${CMAKE_CURRENT_SOURCE_DIR}/catch_main.cpp)
+    add_executable(${target} ${sources})
     target_link_libraries(${target} PRIVATE beadpack_test_support ${area_libs_${area}}
       OpenMP::OpenMP_CXX beadpack_warnings)
     if(area STREQUAL "app" OR area STREQUAL "packers" OR kind STREQUAL "conformance")
