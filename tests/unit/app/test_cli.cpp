@@ -41,6 +41,7 @@ TEST_CASE("bad input gives exit 2, names the key, and writes nothing", "[cli]") 
     std::vector<std::string> args;
     std::string expect;
   };
+  const std::string dump = std::string(BEADPACK_SHARED_DIR) + "/data/liggghts-pour-18mm.dump";
   const auto bad_scene = dir / "bad.toml";
   std::string text = read_text(quick);
   text.replace(text.find("settle_speed"), 12, "settle_sped");
@@ -55,11 +56,17 @@ TEST_CASE("bad input gives exit 2, names the key, and writes nothing", "[cli]") 
       {{"run", quick, "--seed", "minus-one"}, "--seed"},
       {{"run", "--resume", (dir / "nowhere").string()}, "resume"},
       {{"frobnicate"}, "frobnicate"},
+      {{"analyze", dump, "--container", "cone:1"}, "--container"},
+      {{"analyze", dump, "--container", "cylinder:-1,2"}, "--container"},
+      {{"analyze", dump, "--container", "cylinder:0.018,0.065", "--gap", "-1"}, "--gap"},
+      {{"analyze", dump}, "--container"},
+      {{"analyze", (dir / "none.csv").string(), "--container", "cylinder:0.018,0.065"}, "none.csv"},
   };
   for (const auto& c : cases) {
     const auto out_dir = dir / "out";
     std::vector<std::string> args = c.args;
-    args.insert(args.end(), {"--out", out_dir.string()});
+    // run takes a folder, analyze a report file inside one: either way nothing may appear.
+    args.insert(args.end(), {"--out", c.args.front() == "analyze" ? (out_dir / "report.json").string() : out_dir.string()});
     if (c.args.front() == "frobnicate") args = c.args;
     const auto result = run_beadpack(args);
     INFO(result.err);
