@@ -49,6 +49,9 @@ target_link_libraries(beadpack_deposition PUBLIC beadpack_core beadpack_geometry
 beadpack_module(beadpack_ls packers/ls)
 target_link_libraries(beadpack_ls PUBLIC beadpack_core beadpack_geometry beadpack_scene
   beadpack_neighbors)
+# The contact scan's 32-byte vectors cross only always-inline helpers (packers/ls/ContactScan.cpp):
+# the same reason as beadpack_dem's.
+target_compile_options(beadpack_ls PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
 
 beadpack_module(beadpack_packers packers)
 target_link_libraries(beadpack_packers PUBLIC beadpack_dem beadpack_deposition beadpack_ls)

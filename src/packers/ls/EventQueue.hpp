@@ -4,10 +4,10 @@
 
 // The event calendar of the ls packer: one pending event per particle (Donev, Torquato &
 // Stillinger 2005, J. Comput. Phys. 202:737, doi:10.1016/j.jcp.2004.08.014, §4), kept in an
-// indexed 4-ary min-heap, so the next event is found in O(1) and a particle's event is
-// changed in O(log N). Four children per node halve the depth of a binary heap; the four
-// sit in one or two cache lines, so a sift-down (the common update: a collided sphere's
-// next event is later) touches half as many lines (measured in experiments/ls-notes.md). Stale events are not removed: the packer checks them when they come up
+// indexed binary min-heap, so the next event is found in O(1) and a particle's event is
+// changed in O(log N). Measured and not kept (experiments/ls-notes.md): a 4-ary heap, a
+// bottom-up sift-down, a branch-free one (slower: the branches let the CPU fetch the next
+// level ahead). Stale events are not removed: the packer checks them when they come up
 // (lazy invalidation) and predicts that particle again.
 
 #include <cstdint>
@@ -17,7 +17,7 @@
 
 namespace beadpack {
 
-/// Indexed 4-ary min-heap of one time per id (ids 0..n−1). Ties are broken by the smaller
+/// Indexed binary min-heap of one time per id (ids 0..n−1). Ties are broken by the smaller
 /// id, so the order depends only on the keys, never on the history of updates.
 class EventQueue {
  public:

@@ -25,13 +25,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <numbers>
 #include <stdexcept>
 
 #include "core/Errors.hpp"
 #include "geometry/CollisionTime.hpp"
 #include "neighbors/NeighborList.hpp"
+#include "packers/ls/ContactScan.hpp"
 
 namespace beadpack {
 
@@ -40,63 +40,10 @@ constexpr std::int32_t no_partner = -1;
 constexpr std::int32_t exit_event = -2;
 constexpr std::int32_t first_wall = -3;  // wall w is first_wall − w
 constexpr std::uint32_t min_capacity = 16;
+// Rows are read four entries at a time (earliest_contact), so a block's capacity is a
+// multiple of four and every slot holds a valid index.
+std::uint32_t block_capacity(std::uint32_t count) { return (std::max(min_capacity, 2 * count) + 3u) & ~3u; }
 
-// The minimum image and the contact times of predict(), four pairs at a time in GCC vector
-// types: SSE2 pairs of lanes in the baseline clone, AVX2 in the clone chosen at load time
-// where the CPU has it. The clones differ only in vector width — no FMA, no reassociation,
-// square roots correctly rounded either way — so both give bit-identical results. The root
-// is geometry's pair_collision_time (same coefficients, same cancellation-free form, same
-// cases) with every case a lane mask, so nothing branches on the sign of b (a coin toss in a
-// fluid); the unit test "the vectorised contact times equal pair_collision_time" holds the
-// two equal bit for bit. A non-periodic axis has inverse length 0: nearest_integer(0) = 0
-// leaves it as it is. `count` is a multiple of 4; time[k] = now + the contact time, +∞ for
-// none. (errno is never set: the root's argument is ≥ 0.)
-using V4 = double __attribute__((vector_size(32)));
-using M4 = std::int64_t __attribute__((vector_size(32)));
-
-__attribute__((target_clones("avx2", "default"), optimize("no-math-errno"))) void contact_pass(
-    std::uint32_t count, double* rx, double* ry, double* rz, const double* vx, const double* vy,
-    const double* vz, const double* hs, double* time, double lx, double ly, double lz, double ix, double iy,
-    double iz, double s_now, double gamma, double now) {
-  constexpr double magic = 6755399441055744.0;  // 1.5·2^52, as LsEngine::nearest_integer
-  const V4 zero = {0.0, 0.0, 0.0, 0.0};
-  const V4 none = zero + no_collision;
-  for (std::uint32_t k = 0; k < count; k += 4) {
-    // memcpy: the arrays are only 16-byte aligned (and no V4 crosses a function boundary,
-    // which would depend on the vector ABI of the clone).
-    V4 x, y, z, u, w, e, h;
-    std::memcpy(&x, rx + k, sizeof x);
-    std::memcpy(&y, ry + k, sizeof y);
-    std::memcpy(&z, rz + k, sizeof z);
-    x = x - lx * (((x * ix) + magic) - magic);
-    y = y - ly * (((y * iy) + magic) - magic);
-    z = z - lz * (((z * iz) + magic) - magic);
-    std::memcpy(rx + k, &x, sizeof x);
-    std::memcpy(ry + k, &y, sizeof y);
-    std::memcpy(rz + k, &z, sizeof z);
-    std::memcpy(&u, vx + k, sizeof u);
-    std::memcpy(&w, vy + k, sizeof w);
-    std::memcpy(&e, vz + k, sizeof e);
-    std::memcpy(&h, hs + k, sizeof h);
-    const V4 sigma0 = h * s_now;
-    const V4 g = h * gamma;
-    const V4 b = (x * u + y * w + z * e) - sigma0 * g;
-    const V4 a = (u * u + w * w + e * e) - g * g;
-    const V4 c = (x * x + y * y + z * z) - sigma0 * sigma0;
-    const V4 disc = b * b - a * c;
-    const V4 positive = disc < 0.0 ? zero : disc;  // std::max(disc, 0.0)
-    V4 root;
-    for (int l = 0; l < 4; ++l) root[l] = std::sqrt(positive[l]);
-    const M4 closing = b < 0.0;
-    const V4 q = closing ? root - b : -(b + root);
-    const V4 t = (closing ? c : q) / (closing ? q : a);
-    const M4 hit = (closing & ((disc >= 0.0) | (c <= 0.0))) | (~closing & (a < 0.0));
-    const V4 t0 = t < 0.0 ? zero : t;  // std::max(t, 0.0)
-    const V4 when = (~closing & (disc < 0.0)) ? zero : t0;
-    const V4 result = now + (hit ? when : none);
-    std::memcpy(time + k, &result, sizeof result);
-  }
-}
 }  // namespace
 
 double LsBounds::volume() const {
@@ -226,7 +173,7 @@ void LsEngine::build_lists() {
   for (std::size_t i = 0; i < n; ++i) {
     const auto row = list.of(i);
     const auto count = static_cast<std::uint32_t>(row.size());
-    const std::uint32_t capacity = std::max(min_capacity, 2 * count);
+    const std::uint32_t capacity = block_capacity(count);
     m_blocks[i] = {static_cast<std::uint32_t>(m_pool.size()), count, capacity};
     m_pool.insert(m_pool.end(), row.begin(), row.end());
     m_pool.resize(m_pool.size() + (capacity - count), 0);
@@ -261,12 +208,12 @@ void LsEngine::remove_neighbour(std::uint32_t owner, std::uint32_t j) {
 
 void LsEngine::compact_pool() {
   std::size_t needed = 0;
-  for (const Block& b : m_blocks) needed += std::max(min_capacity, 2 * b.count);
+  for (const Block& b : m_blocks) needed += block_capacity(b.count);
   if (m_pool.size() < 3 * needed) return;
   std::vector<std::uint32_t> pool;
   pool.reserve(needed);
   for (Block& b : m_blocks) {
-    const std::uint32_t capacity = std::max(min_capacity, 2 * b.count);
+    const std::uint32_t capacity = block_capacity(b.count);
     const auto offset = static_cast<std::uint32_t>(pool.size());
     pool.insert(pool.end(), m_pool.begin() + b.offset, m_pool.begin() + b.offset + b.count);
     pool.resize(pool.size() + (capacity - b.count), 0);
@@ -389,9 +336,9 @@ bool LsEngine::neighbour_lists_consistent() const {
 // that sphere's own prediction includes the pair, and it is re-predicted whenever its event
 // comes up. Telling them (as one might) only turns more of their events stale.
 //
-// Cost. The neighbours are gathered into arrays (structure of arrays) and their contact
-// times computed in one vectorised loop (contact_pass); the earliest is then picked in
-// list order, the first of equal times winning.
+// Cost: the neighbours' contact times and the earliest of them come from one vectorised
+// scan over their records (earliest_contact, ContactScan.cpp), the first of equal times
+// winning.
 LsEngine::Event LsEngine::predict(std::uint32_t i) const {
   const double now = m_s.time;
   const double gamma = m_s.growth_rate;
@@ -427,45 +374,11 @@ LsEngine::Event LsEngine::predict(std::uint32_t i) const {
   Event best{no_collision, no_partner, 0};
   const Block b = m_blocks[i];
   const std::uint32_t* row = m_pool.data() + b.offset;
-  const std::uint32_t count = b.count;
-  PairScratch& sp = m_pair;
-  // Padded to a multiple of the widest vector (4 doubles), so that contact_pass never runs
-  // its scalar remainder loop (the branchy, slow part for lists of ~10). A pad entry
-  // (r = v = 0, σ = g = 0) has no root: a = 0, b = 0, so no contact.
-  const std::uint32_t padded = (count + 3u) & ~3u;
-  sp.reserve(padded);
-  double* const rx = sp.rx.data();
-  double* const ry = sp.ry.data();
-  double* const rz = sp.rz.data();
-  double* const vx = sp.vx.data();
-  double* const vy = sp.vy.data();
-  double* const vz = sp.vz.data();
-  double* const hs = sp.half_sum.data();
-  double* const times = sp.time.data();
-  // Gather: the neighbours at the present, relative to i.
-  for (std::uint32_t k = 0; k < count; ++k) {
-    const LsParticle& q = m_s.particles[row[k]];
-    const double dt = now - q.t;
-    rx[k] = (q.x.x() + q.v.x() * dt) - xi.x();
-    ry[k] = (q.x.y() + q.v.y() * dt) - xi.y();
-    rz[k] = (q.x.z() + q.v.z() * dt) - xi.z();
-    vx[k] = q.v.x() - vi.x();
-    vy[k] = q.v.y() - vi.y();
-    vz[k] = q.v.z() - vi.z();
-    hs[k] = 0.5 * (ai + q.a);
-  }
-  for (std::uint32_t k = count; k < padded; ++k) rx[k] = ry[k] = rz[k] = vx[k] = vy[k] = vz[k] = hs[k] = 0.0;
-  contact_pass(padded, rx, ry, rz, vx, vy, vz, hs, times, m_length.x(), m_length.y(), m_length.z(),
-               m_image_inverse.x(), m_image_inverse.y(), m_image_inverse.z(), s_now, gamma, now);
-  std::uint32_t first = count;
-  double first_time = no_collision;
-  for (std::uint32_t k = 0; k < count; ++k) {
-    if (times[k] < first_time) {
-      first_time = times[k];
-      first = k;
-    }
-  }
-  if (first < count) best = {first_time, static_cast<std::int32_t>(row[first]), m_count[row[first]]};
+  const ScanSubject subject{xi.x(), xi.y(), xi.z(), vi.x(), vi.y(), vi.z(), ai};
+  const ScanFrame frame{now, s_now, gamma, {m_length.x(), m_length.y(), m_length.z()},
+                        {m_image_inverse.x(), m_image_inverse.y(), m_image_inverse.z()}};
+  const ScanResult first = earliest_contact(m_s.particles.data(), row, b.count, subject, frame);
+  if (first.index < b.count) best = {first.time, static_cast<std::int32_t>(row[first.index]), m_count[row[first.index]]};
 
   const double t_exit = now + tau_exit;
   if (t_exit < best.time) best = {t_exit, exit_event, 0};

@@ -80,25 +80,6 @@ class LsEngine {
   /// Every pair whose neighbourhoods overlap is in both lists, and no other (O(N²), tests).
   bool neighbour_lists_consistent() const;
 
-  /// geometry's pair_collision_time for r = (x, y, z), v = (u, w, e): the same arithmetic
-  /// in the same order, with conditional expressions instead of bit selects so that a loop
-  /// over pairs vectorises (see contact_pass in LsEngine.cpp). Time from now, +∞ for none.
-  [[gnu::always_inline]] static double contact_time(double x, double y, double z, double u, double w, double e,
-                                                    double sigma0, double g) {
-    const double b = (x * u + y * w + z * e) - sigma0 * g;
-    const double a = (u * u + w * w + e * e) - g * g;
-    const double c = (x * x + y * y + z * z) - sigma0 * sigma0;
-    const double disc = b * b - a * c;
-    const double root = std::sqrt(disc < 0.0 ? 0.0 : disc);  // std::max(disc, 0.0)
-    const bool closing = b < 0.0;
-    const double q = closing ? root - b : -(b + root);
-    const double t = (closing ? c : q) / (closing ? q : a);
-    const bool hit = closing ? ((disc >= 0.0) | (c <= 0.0)) : (a < 0.0);
-    const double t0 = t < 0.0 ? 0.0 : t;  // std::max(t, 0.0)
-    const double when = (!closing & (disc < 0.0)) ? 0.0 : t0;
-    return hit ? when : std::numeric_limits<double>::infinity();
-  }
-
  private:
   struct Event {
     double time;
@@ -182,18 +163,6 @@ class LsEngine {
   std::vector<std::uint64_t> m_mark;
   std::uint64_t m_epoch = 2;
   std::vector<std::uint32_t> m_scratch;
-  // predict()'s neighbour data, structure of arrays, so that the contact times come from one
-  // vectorisable loop. Grown to the longest list met; never shrunk.
-  struct PairScratch {
-    std::vector<double> rx, ry, rz, vx, vy, vz, half_sum;
-    std::vector<double> time;
-    void reserve(std::size_t n) {
-      if (rx.size() >= n) return;
-      for (auto* a : {&rx, &ry, &rz, &vx, &vy, &vz, &half_sum}) a->resize(n);
-      time.resize(n);
-    }
-  };
-  mutable PairScratch m_pair;
   Vec3 m_image_inverse = Vec3::Zero();  // 1/L on periodic axes, 0 on the others (see predict)
 
   Vec3 m_length = Vec3::Ones();

@@ -22,8 +22,10 @@
 namespace beadpack {
 
 /// One hard sphere, stored at its own local time (Donev et al. 2005's delayed update: a
-/// sphere's position is brought forward only when one of its events is processed).
-struct LsParticle {
+/// sphere's position is brought forward only when one of its events is processed). One
+/// cache line, in this field order: the contact scan (ContactScan.cpp) loads it as two
+/// 32-byte halves.
+struct alignas(64) LsParticle {
   Vec3 x = Vec3::Zero();  ///< centre at local time `t`, d̄
   double t = 0.0;         ///< local time, from LsState's time base
   Vec3 v = Vec3::Zero();  ///< velocity, √(kT/m)

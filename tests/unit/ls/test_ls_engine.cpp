@@ -7,10 +7,12 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "core/Errors.hpp"
 #include "core/Rng.hpp"
 #include "geometry/CollisionTime.hpp"
+#include "packers/ls/ContactScan.hpp"
 #include "packers/ls/LsEngine.hpp"
 #include "support/Tolerances.hpp"
 
@@ -224,28 +226,76 @@ TEST_CASE("ls engine: spheres growing in a cylinder stay inside and apart", "[ls
   REQUIRE(engine.neighbour_lists_consistent());
 }
 
-TEST_CASE("ls engine: the vectorised contact times equal pair_collision_time bit for bit",
+TEST_CASE("ls engine: the contact scan equals a scalar loop over pair_collision_time bit for bit",
           "[ls][engine]") {
-  // The event loop computes contact times with LsEngine::contact_time (a form the compiler
-  // vectorises); geometry's pair_collision_time is the tested exact root. They must agree
-  // exactly — same arithmetic — over closing, receding, grazing, missing, overlapping pairs
-  // and pairs brought back by the growth.
+  // The event loop finds a sphere's earliest contact with earliest_contact (four records at
+  // a time, transposed in registers); geometry's pair_collision_time is the tested exact
+  // root. The scan must give the same time, bit for bit, and the same neighbour (the first
+  // in the row of equal times) as a scalar loop over that function with the minimum image
+  // done as the engine does it — over rows of every length mod 4, closing, receding,
+  // grazing, missing, overlapping pairs, pairs brought back by the growth, neighbours at
+  // older local times, across periodic faces and with a non-periodic axis.
   Rng rng(21);
+  const double box[3] = {7.0, 6.5, 8.0};
+  const bool periodic[3] = {true, true, false};
+  std::vector<LsParticle> particles(64);
   int hits = 0;
-  for (int trial = 0; trial < 200000; ++trial) {
-    Vec3 r(rng.uniform(-1.6, 1.6), rng.uniform(-1.6, 1.6), rng.uniform(-1.6, 1.6));
+  int ties = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
     const double scale = trial % 3 == 0 ? 0.05 : 2.0;  // slow pairs: the growth can win
-    const Vec3 v(scale * rng.normal(), scale * rng.normal(), scale * rng.normal());
-    double sigma0 = rng.uniform(0.5, 1.5);
-    if (trial % 7 == 0) sigma0 = r.norm() * (1.0 + 1e-13 * rng.uniform(-1, 1));  // touching
-    if (trial % 11 == 0) r = -v.normalized() * sigma0 * 1.1 + Vec3(0, 0, 1e-9);   // head-on
-    const double g = trial % 2 == 0 ? 0.0 : rng.uniform(0.0, 0.2);
-    const double expected = pair_collision_time(r, v, sigma0, g);
-    const double got = LsEngine::contact_time(r.x(), r.y(), r.z(), v.x(), v.y(), v.z(), sigma0, g);
-    if (expected != no_collision) ++hits;
-    REQUIRE(std::bit_cast<std::uint64_t>(got + 0.0) == std::bit_cast<std::uint64_t>(expected + 0.0));
+    for (auto& p : particles) {
+      p.x = Vec3(rng.uniform(0.0, box[0]), rng.uniform(0.0, box[1]), rng.uniform(0.0, box[2]));
+      p.v = Vec3(scale * rng.normal(), scale * rng.normal(), scale * rng.normal());
+      p.t = rng.uniform(-0.5, 0.0);
+      p.a = trial % 2 == 0 ? 1.0 : rng.uniform(0.3, 1.0);
+    }
+    const std::uint32_t count = static_cast<std::uint32_t>(rng.below(20));
+    std::vector<std::uint32_t> row((count + 3u) & ~3u);
+    for (auto& j : row) j = static_cast<std::uint32_t>(1 + rng.below(particles.size() - 1));
+    if (trial % 5 == 0 && count >= 2) {  // a duplicate neighbour: equal times, the first must win
+      row[count - 1] = row[0];
+      ++ties;
+    }
+    const LsParticle& me = particles[0];
+    ScanFrame frame{0.3, rng.uniform(0.9, 1.1), trial % 4 == 0 ? 0.0 : rng.uniform(0.0, 0.2), {}, {}};
+    for (int k = 0; k < 3; ++k) {
+      frame.length[k] = box[k];
+      frame.inverse_length[k] = periodic[k] ? 1.0 / box[k] : 0.0;
+    }
+    const Vec3 xi = me.x + me.v * (frame.now - me.t);
+    if (trial % 7 == 0 && count > 0) {
+      // touching now, to round-off: a grazing pair
+      LsParticle& q = particles[row[0]];
+      const Vec3 dir = Vec3(rng.normal(), rng.normal(), rng.normal()).normalized();
+      const double sigma = 0.5 * (me.a + q.a) * frame.scale;
+      q.x = xi + dir * sigma * (1.0 + 1e-13 * rng.uniform(-1, 1)) - q.v * (frame.now - q.t);
+    }
+    const ScanSubject subject{xi.x(), xi.y(), xi.z(), me.v.x(), me.v.y(), me.v.z(), me.a};
+    const ScanResult got = earliest_contact(particles.data(), row.data(), count, subject, frame);
+
+    double expected_time = no_collision;
+    std::uint32_t expected_index = count;
+    for (std::uint32_t k = 0; k < count; ++k) {
+      const LsParticle& q = particles[row[k]];
+      Vec3 r = (q.x + q.v * (frame.now - q.t)) - xi;
+      for (int a = 0; a < 3; ++a) {
+        constexpr double magic = 6755399441055744.0;
+        r[a] = r[a] - frame.length[a] * (((r[a] * frame.inverse_length[a]) + magic) - magic);
+      }
+      const double half_sum = 0.5 * (me.a + q.a);
+      const double t = frame.now + pair_collision_time(r, q.v - me.v, half_sum * frame.scale,
+                                                       half_sum * frame.growth_rate);
+      if (t < expected_time) {
+        expected_time = t;
+        expected_index = k;
+      }
+    }
+    if (expected_index < count) ++hits;
+    REQUIRE(got.index == expected_index);
+    REQUIRE(std::bit_cast<std::uint64_t>(got.time + 0.0) == std::bit_cast<std::uint64_t>(expected_time + 0.0));
   }
-  REQUIRE(hits > 50000);
+  REQUIRE(hits > 5000);
+  REQUIRE(ties > 1000);
 }
 
 TEST_CASE("ls engine: in a walled box the pressure includes the walls and equals the wall momentum flux",

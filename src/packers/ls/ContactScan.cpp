@@ -1,0 +1,125 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+//
+// Why this shape. A prediction scans ~15 neighbours, so it is the ls packer's hot loop. The
+// former form gathered each neighbour into seven scratch arrays and ran the root over them:
+// half of its time went into those scalar loads and stores. An LsParticle is 64 bytes,
+// [x y z t | vx vy vz a], two 32-byte halves; four records loaded whole and transposed in
+// registers (unpack within 128-bit halves, then swap halves) give the eight fields of four
+// neighbours as eight vectors with 16 shuffles and no memory round trip. The root then runs
+// on those vectors with every case a lane mask (the sign of b is a coin toss in a fluid, a
+// branch on it mispredicts half the time), and the earliest time and its index are kept per
+// lane, reduced once at the end.
+//
+// Same bits as pair_collision_time: every lane does that function's operations in its
+// order, no FMA (GCC contracts only with -ffp-contract=fast and an FMA target; the AVX2
+// clone has no FMA), square roots correctly rounded in both clones, no reassociation.
+#include "packers/ls/ContactScan.hpp"
+
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <limits>
+
+namespace beadpack {
+
+namespace {
+using V4 = double __attribute__((vector_size(32)));
+using M4 = std::int64_t __attribute__((vector_size(32)));
+
+static_assert(sizeof(LsParticle) == 64, "the scan loads a sphere as two 32-byte halves");
+
+// The lower (x, y, z, t) or upper (vx, vy, vz, a) half of a record. memcpy: the vector
+// type must not be assumed aligned, and this is how GCC emits a plain unaligned load.
+[[gnu::always_inline]] inline V4 load_half(const LsParticle* p, std::size_t half) {
+  V4 v;
+  std::memcpy(&v, reinterpret_cast<const unsigned char*>(p) + 32 * half, sizeof v);
+  return v;
+}
+
+// Rows of a, b, c, d become columns: out[f] = (a[f], b[f], c[f], d[f]).
+[[gnu::always_inline]] inline void transpose(V4 a, V4 b, V4 c, V4 d, V4& f0, V4& f1, V4& f2, V4& f3) {
+  const V4 ab_even = __builtin_shuffle(a, b, M4{0, 4, 2, 6});  // a0 b0 a2 b2
+  const V4 ab_odd = __builtin_shuffle(a, b, M4{1, 5, 3, 7});   // a1 b1 a3 b3
+  const V4 cd_even = __builtin_shuffle(c, d, M4{0, 4, 2, 6});
+  const V4 cd_odd = __builtin_shuffle(c, d, M4{1, 5, 3, 7});
+  f0 = __builtin_shuffle(ab_even, cd_even, M4{0, 1, 4, 5});
+  f2 = __builtin_shuffle(ab_even, cd_even, M4{2, 3, 6, 7});
+  f1 = __builtin_shuffle(ab_odd, cd_odd, M4{0, 1, 4, 5});
+  f3 = __builtin_shuffle(ab_odd, cd_odd, M4{2, 3, 6, 7});
+}
+}  // namespace
+
+__attribute__((target_clones("avx2", "default"), optimize("no-math-errno"))) ScanResult earliest_contact(
+    const LsParticle* particles, const std::uint32_t* row, std::uint32_t count, const ScanSubject& subject,
+    const ScanFrame& frame) {
+  constexpr double magic = 6755399441055744.0;  // 1.5·2^52: adding and subtracting rounds to an integer
+  const double infinity = std::numeric_limits<double>::infinity();
+  const V4 zero = {0.0, 0.0, 0.0, 0.0};
+  const V4 none = zero + infinity;
+  const double now = frame.now;
+  const double s_now = frame.scale;
+  const double gamma = frame.growth_rate;
+  const double lx = frame.length[0], ly = frame.length[1], lz = frame.length[2];
+  const double ix = frame.inverse_length[0], iy = frame.inverse_length[1], iz = frame.inverse_length[2];
+
+  V4 best = none;
+  M4 best_index = M4{0, 0, 0, 0} + static_cast<std::int64_t>(count);
+  M4 lane = {0, 1, 2, 3};
+  const M4 end = M4{0, 0, 0, 0} + static_cast<std::int64_t>(count);
+  for (std::uint32_t k = 0; k < count; k += 4, lane += 4) {
+    const LsParticle* p0 = particles + row[k];
+    const LsParticle* p1 = particles + row[k + 1];
+    const LsParticle* p2 = particles + row[k + 2];
+    const LsParticle* p3 = particles + row[k + 3];
+    V4 qx, qy, qz, qt, qu, qw, qe, qa;
+    transpose(load_half(p0, 0), load_half(p1, 0), load_half(p2, 0), load_half(p3, 0), qx, qy, qz, qt);
+    transpose(load_half(p0, 1), load_half(p1, 1), load_half(p2, 1), load_half(p3, 1), qu, qw, qe, qa);
+
+    // The neighbour at the present, relative to the subject, its minimum image (a
+    // non-periodic axis has inverse length 0, so nearest_integer(0) = 0 leaves it alone).
+    const V4 dt = now - qt;
+    V4 x = (qx + qu * dt) - subject.x;
+    V4 y = (qy + qw * dt) - subject.y;
+    V4 z = (qz + qe * dt) - subject.z;
+    x = x - lx * (((x * ix) + magic) - magic);
+    y = y - ly * (((y * iy) + magic) - magic);
+    z = z - lz * (((z * iz) + magic) - magic);
+    const V4 u = qu - subject.u;
+    const V4 w = qw - subject.w;
+    const V4 e = qe - subject.e;
+    const V4 half_sum = 0.5 * (subject.a + qa);
+
+    // pair_collision_time, lane by lane.
+    const V4 sigma0 = half_sum * s_now;
+    const V4 g = half_sum * gamma;
+    const V4 b = (x * u + y * w + z * e) - sigma0 * g;
+    const V4 a = (u * u + w * w + e * e) - g * g;
+    const V4 c = (x * x + y * y + z * z) - sigma0 * sigma0;
+    const V4 disc = b * b - a * c;
+    const V4 positive = disc < 0.0 ? zero : disc;  // std::max(disc, 0.0)
+    V4 root;
+    for (int l = 0; l < 4; ++l) root[l] = std::sqrt(positive[l]);
+    const M4 closing = b < 0.0;
+    const V4 q = closing ? root - b : -(b + root);
+    const V4 t = (closing ? c : q) / (closing ? q : a);
+    const M4 hit = ((closing & ((disc >= 0.0) | (c <= 0.0))) | (~closing & (a < 0.0))) & (lane < end);
+    const V4 t0 = t < 0.0 ? zero : t;  // std::max(t, 0.0)
+    const V4 when = (~closing & (disc < 0.0)) ? zero : t0;
+    const V4 time = hit ? now + when : none;
+
+    const M4 earlier = time < best;
+    best = earlier ? time : best;
+    best_index = earlier ? lane : best_index;
+  }
+
+  ScanResult result{infinity, count};
+  for (int l = 0; l < 4; ++l) {
+    const auto index = static_cast<std::uint32_t>(best_index[l]);
+    if (best[l] < result.time || (best[l] == result.time && index < result.index)) result = {best[l], index};
+  }
+  if (!(result.time < infinity)) result = {infinity, count};
+  return result;
+}
+
+}  // namespace beadpack
