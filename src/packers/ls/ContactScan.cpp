@@ -37,89 +37,136 @@ static_assert(sizeof(LsParticle) == 64, "the scan loads a sphere as two 32-byte 
   return v;
 }
 
-// Rows of a, b, c, d become columns: out[f] = (a[f], b[f], c[f], d[f]).
-[[gnu::always_inline]] inline void transpose(V4 a, V4 b, V4 c, V4 d, V4& f0, V4& f1, V4& f2, V4& f3) {
+// Rows of a, b, c, d become columns: f[k] = (a[k], b[k], c[k], d[k]).
+[[gnu::always_inline]] inline void transpose(V4 a, V4 b, V4 c, V4 d, V4* f) {
   const V4 ab_even = __builtin_shuffle(a, b, M4{0, 4, 2, 6});  // a0 b0 a2 b2
   const V4 ab_odd = __builtin_shuffle(a, b, M4{1, 5, 3, 7});   // a1 b1 a3 b3
   const V4 cd_even = __builtin_shuffle(c, d, M4{0, 4, 2, 6});
   const V4 cd_odd = __builtin_shuffle(c, d, M4{1, 5, 3, 7});
-  f0 = __builtin_shuffle(ab_even, cd_even, M4{0, 1, 4, 5});
-  f2 = __builtin_shuffle(ab_even, cd_even, M4{2, 3, 6, 7});
-  f1 = __builtin_shuffle(ab_odd, cd_odd, M4{0, 1, 4, 5});
-  f3 = __builtin_shuffle(ab_odd, cd_odd, M4{2, 3, 6, 7});
+  f[0] = __builtin_shuffle(ab_even, cd_even, M4{0, 1, 4, 5});
+  f[2] = __builtin_shuffle(ab_even, cd_even, M4{2, 3, 6, 7});
+  f[1] = __builtin_shuffle(ab_odd, cd_odd, M4{0, 1, 4, 5});
+  f[3] = __builtin_shuffle(ab_odd, cd_odd, M4{2, 3, 6, 7});
 }
-}  // namespace
 
-__attribute__((target_clones("avx2", "default"), optimize("no-math-errno"))) ScanResult earliest_contact(
-    const LsParticle* particles, const std::uint32_t* row, std::uint32_t count, const ScanSubject& subject,
-    const ScanFrame& frame) {
+// The eight fields x y z t vx vy vz a of four records, one vector each.
+[[gnu::always_inline]] inline void load_fields(const LsParticle* const* p, V4* f) {
+  transpose(load_half(p[0], 0), load_half(p[1], 0), load_half(p[2], 0), load_half(p[3], 0), f);
+  transpose(load_half(p[0], 1), load_half(p[1], 1), load_half(p[2], 1), load_half(p[3], 1), f + 4);
+}
+
+[[gnu::always_inline]] inline ScanResult scan(const LsParticle* particles, const std::uint32_t* row,
+                                              std::uint32_t count, const ScanSubject& subject,
+                                              const ScanFrame& frame) {
+  using V = V4;
+  using M = M4;
+  constexpr int width = 4;
   constexpr double magic = 6755399441055744.0;  // 1.5·2^52: adding and subtracting rounds to an integer
   const double infinity = std::numeric_limits<double>::infinity();
-  const V4 zero = {0.0, 0.0, 0.0, 0.0};
-  const V4 none = zero + infinity;
+  const V zero = V{} * 0.0;
+  const V none = zero + infinity;
   const double now = frame.now;
   const double s_now = frame.scale;
   const double gamma = frame.growth_rate;
   const double lx = frame.length[0], ly = frame.length[1], lz = frame.length[2];
   const double ix = frame.inverse_length[0], iy = frame.inverse_length[1], iz = frame.inverse_length[2];
 
-  V4 best = none;
-  M4 best_index = M4{0, 0, 0, 0} + static_cast<std::int64_t>(count);
-  M4 lane = {0, 1, 2, 3};
-  const M4 end = M4{0, 0, 0, 0} + static_cast<std::int64_t>(count);
-  for (std::uint32_t k = 0; k < count; k += 4, lane += 4) {
-    const LsParticle* p0 = particles + row[k];
-    const LsParticle* p1 = particles + row[k + 1];
-    const LsParticle* p2 = particles + row[k + 2];
-    const LsParticle* p3 = particles + row[k + 3];
-    V4 qx, qy, qz, qt, qu, qw, qe, qa;
-    transpose(load_half(p0, 0), load_half(p1, 0), load_half(p2, 0), load_half(p3, 0), qx, qy, qz, qt);
-    transpose(load_half(p0, 1), load_half(p1, 1), load_half(p2, 1), load_half(p3, 1), qu, qw, qe, qa);
+  V best = none;
+  M lane{};
+  for (int l = 0; l < width; ++l) lane[l] = l;
+  const M end = M{} + static_cast<std::int64_t>(count);
+  M best_index = end;
+  for (std::uint32_t k = 0; k < count; k += width, lane += width) {
+    const LsParticle* p[width];
+    for (int l = 0; l < width; ++l) p[l] = particles + row[k + static_cast<std::uint32_t>(l)];
+    V f[8];
+    load_fields(p, f);
+    const V qx = f[0], qy = f[1], qz = f[2], qt = f[3], qu = f[4], qw = f[5], qe = f[6], qa = f[7];
 
     // The neighbour at the present, relative to the subject, its minimum image (a
     // non-periodic axis has inverse length 0, so nearest_integer(0) = 0 leaves it alone).
-    const V4 dt = now - qt;
-    V4 x = (qx + qu * dt) - subject.x;
-    V4 y = (qy + qw * dt) - subject.y;
-    V4 z = (qz + qe * dt) - subject.z;
+    const V dt = now - qt;
+    V x = (qx + qu * dt) - subject.x;
+    V y = (qy + qw * dt) - subject.y;
+    V z = (qz + qe * dt) - subject.z;
     x = x - lx * (((x * ix) + magic) - magic);
     y = y - ly * (((y * iy) + magic) - magic);
     z = z - lz * (((z * iz) + magic) - magic);
-    const V4 u = qu - subject.u;
-    const V4 w = qw - subject.w;
-    const V4 e = qe - subject.e;
-    const V4 half_sum = 0.5 * (subject.a + qa);
+    const V u = qu - subject.u;
+    const V w = qw - subject.w;
+    const V e = qe - subject.e;
+    const V half_sum = 0.5 * (subject.a + qa);
 
     // pair_collision_time, lane by lane.
-    const V4 sigma0 = half_sum * s_now;
-    const V4 g = half_sum * gamma;
-    const V4 b = (x * u + y * w + z * e) - sigma0 * g;
-    const V4 a = (u * u + w * w + e * e) - g * g;
-    const V4 c = (x * x + y * y + z * z) - sigma0 * sigma0;
-    const V4 disc = b * b - a * c;
-    const V4 positive = disc < 0.0 ? zero : disc;  // std::max(disc, 0.0)
-    V4 root;
-    for (int l = 0; l < 4; ++l) root[l] = std::sqrt(positive[l]);
-    const M4 closing = b < 0.0;
-    const V4 q = closing ? root - b : -(b + root);
-    const V4 t = (closing ? c : q) / (closing ? q : a);
-    const M4 hit = ((closing & ((disc >= 0.0) | (c <= 0.0))) | (~closing & (a < 0.0))) & (lane < end);
-    const V4 t0 = t < 0.0 ? zero : t;  // std::max(t, 0.0)
-    const V4 when = (~closing & (disc < 0.0)) ? zero : t0;
-    const V4 time = hit ? now + when : none;
+    const V sigma0 = half_sum * s_now;
+    const V g = half_sum * gamma;
+    const V b = (x * u + y * w + z * e) - sigma0 * g;
+    const V a = (u * u + w * w + e * e) - g * g;
+    const V c = (x * x + y * y + z * z) - sigma0 * sigma0;
+    const V disc = b * b - a * c;
+    const V positive = disc < 0.0 ? zero : disc;  // std::max(disc, 0.0)
+    V root;
+    for (int l = 0; l < width; ++l) root[l] = std::sqrt(positive[l]);
+    const M closing = b < 0.0;
+    const V q = closing ? root - b : -(b + root);
+    const V t = (closing ? c : q) / (closing ? q : a);
+    const M hit = ((closing & ((disc >= 0.0) | (c <= 0.0))) | (~closing & (a < 0.0))) & (lane < end);
+    const V t0 = t < 0.0 ? zero : t;  // std::max(t, 0.0)
+    const V when = (~closing & (disc < 0.0)) ? zero : t0;
+    const V time = hit ? now + when : none;
 
-    const M4 earlier = time < best;
+    const M earlier = time < best;
     best = earlier ? time : best;
     best_index = earlier ? lane : best_index;
   }
 
   ScanResult result{infinity, count};
-  for (int l = 0; l < 4; ++l) {
+  for (int l = 0; l < width; ++l) {
     const auto index = static_cast<std::uint32_t>(best_index[l]);
     if (best[l] < result.time || (best[l] == result.time && index < result.index)) result = {best[l], index};
   }
   if (!(result.time < infinity)) result = {infinity, count};
   return result;
+}
+
+// One entry per instruction set, the same arithmetic. fp-contract=off: no fused multiply-add
+// may ever be formed (neither target has FMA; this keeps it so if one is added).
+[[gnu::optimize("no-math-errno", "fp-contract=off")]] ScanResult scan_baseline(
+    const LsParticle* particles, const std::uint32_t* row, std::uint32_t count, const ScanSubject& subject,
+    const ScanFrame& frame) {
+  return scan(particles, row, count, subject, frame);
+}
+[[gnu::target("avx2"), gnu::optimize("no-math-errno", "fp-contract=off")]] ScanResult scan_avx2(
+    const LsParticle* particles, const std::uint32_t* row, std::uint32_t count, const ScanSubject& subject,
+    const ScanFrame& frame) {
+  return scan(particles, row, count, subject, frame);
+}
+}  // namespace
+
+bool scan_isa_available(ScanIsa isa) {
+  switch (isa) {
+    case ScanIsa::Baseline:
+      return true;
+    case ScanIsa::Avx2:
+      return __builtin_cpu_supports("avx2");
+  }
+  return false;
+}
+
+ScanIsa best_scan_isa() {
+  static const ScanIsa best = scan_isa_available(ScanIsa::Avx2) ? ScanIsa::Avx2 : ScanIsa::Baseline;
+  return best;
+}
+
+ScanResult earliest_contact(const LsParticle* particles, const std::uint32_t* row, std::uint32_t count,
+                            const ScanSubject& subject, const ScanFrame& frame, ScanIsa isa) {
+  switch (isa) {
+    case ScanIsa::Avx2:
+      return scan_avx2(particles, row, count, subject, frame);
+    case ScanIsa::Baseline:
+      break;
+  }
+  return scan_baseline(particles, row, count, subject, frame);
 }
 
 }  // namespace beadpack

@@ -39,13 +39,24 @@ struct ScanResult {
   std::uint32_t index;
 };
 
+/// The instruction sets the scan is built for; each gives the same bits.
+enum class ScanIsa {
+  Baseline,  ///< x86-64 baseline (SSE2): the four lanes as two register pairs
+  Avx2,      ///< four lanes in one register
+};
+/// The widest the CPU has (checked once).
+ScanIsa best_scan_isa();
+bool scan_isa_available(ScanIsa isa);
+/// Lanes per step: rows must be readable to `count` rounded up to a multiple of it.
+inline constexpr std::uint32_t scan_width = 4;
+
 /// Scans `row[0..count)` (indices into `particles`, each stored at its own local time).
-/// `row` must be readable up to `count` rounded up to a multiple of 4, with every entry a
-/// valid index (the lanes past `count` are loaded and ignored), and `particles` must be
-/// 64-byte records as LsParticle is. Four neighbours at a time: the records are loaded
-/// whole and transposed in registers (no scratch arrays), in AVX2 where the CPU has it
-/// (chosen at load time), SSE2 otherwise — the same bits either way.
+/// `row` must be readable up to `count` rounded up to a multiple of scan_width, with every
+/// entry a valid index (the lanes past `count` are loaded and ignored), and `particles`
+/// must be 64-byte records as LsParticle is. Four neighbours at a time: the records are
+/// loaded whole and transposed in registers (no scratch arrays). AVX-512 (eight lanes) was
+/// tried: GCC 12 turns its vector-extension compares into scalar code, 2× slower.
 ScanResult earliest_contact(const LsParticle* particles, const std::uint32_t* row, std::uint32_t count,
-                            const ScanSubject& subject, const ScanFrame& frame);
+                            const ScanSubject& subject, const ScanFrame& frame, ScanIsa isa);
 
 }  // namespace beadpack

@@ -41,8 +41,11 @@ constexpr std::int32_t exit_event = -2;
 constexpr std::int32_t first_wall = -3;  // wall w is first_wall − w
 constexpr std::uint32_t min_capacity = 16;
 // Rows are read four entries at a time (earliest_contact), so a block's capacity is a
-// multiple of four and every slot holds a valid index.
-std::uint32_t block_capacity(std::uint32_t count) { return (std::max(min_capacity, 2 * count) + 3u) & ~3u; }
+// multiple of scan_width and every slot holds a valid index.
+static_assert(min_capacity % scan_width == 0);
+std::uint32_t block_capacity(std::uint32_t count) {
+  return (std::max(min_capacity, 2 * count) + (scan_width - 1)) & ~(scan_width - 1);
+}
 
 }  // namespace
 
@@ -377,7 +380,7 @@ LsEngine::Event LsEngine::predict(std::uint32_t i) const {
   const ScanSubject subject{xi.x(), xi.y(), xi.z(), vi.x(), vi.y(), vi.z(), ai};
   const ScanFrame frame{now, s_now, gamma, {m_length.x(), m_length.y(), m_length.z()},
                         {m_image_inverse.x(), m_image_inverse.y(), m_image_inverse.z()}};
-  const ScanResult first = earliest_contact(m_s.particles.data(), row, b.count, subject, frame);
+  const ScanResult first = earliest_contact(m_s.particles.data(), row, b.count, subject, frame, m_c.scan_isa);
   if (first.index < b.count) best = {first.time, static_cast<std::int32_t>(row[first.index]), m_count[row[first.index]]};
 
   const double t_exit = now + tau_exit;

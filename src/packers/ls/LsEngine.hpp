@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "neighbors/CellGrid.hpp"
+#include "packers/ls/ContactScan.hpp"
 #include "packers/ls/EventQueue.hpp"
 #include "packers/ls/LsState.hpp"
 
@@ -41,6 +42,8 @@ struct LsControl {
   /// growing surfaces, √(kT/m). Guards grazing collisions against round-off (see
   /// LsEngine.cpp); it changes one collision in ~10⁶ by ~10⁻⁶ kT.
   double min_opening_speed = 1.0e-6;
+  /// The contact scan's instruction set (every one gives the same bits; tests compare them).
+  ScanIsa scan_isa = best_scan_isa();
 };
 
 /// Why `LsEngine::run` returned.

@@ -228,8 +228,8 @@ TEST_CASE("ls engine: spheres growing in a cylinder stay inside and apart", "[ls
 
 TEST_CASE("ls engine: the contact scan equals a scalar loop over pair_collision_time bit for bit",
           "[ls][engine]") {
-  // The event loop finds a sphere's earliest contact with earliest_contact (four records at
-  // a time, transposed in registers); geometry's pair_collision_time is the tested exact
+  // The event loop finds a sphere's earliest contact with earliest_contact (four
+  // records at a time, transposed in registers, in each instruction set this CPU has); geometry's pair_collision_time is the tested exact
   // root. The scan must give the same time, bit for bit, and the same neighbour (the first
   // in the row of equal times) as a scalar loop over that function with the minimum image
   // done as the engine does it — over rows of every length mod 4, closing, receding,
@@ -250,7 +250,7 @@ TEST_CASE("ls engine: the contact scan equals a scalar loop over pair_collision_
       p.a = trial % 2 == 0 ? 1.0 : rng.uniform(0.3, 1.0);
     }
     const std::uint32_t count = static_cast<std::uint32_t>(rng.below(20));
-    std::vector<std::uint32_t> row((count + 3u) & ~3u);
+    std::vector<std::uint32_t> row((count + scan_width - 1) & ~(scan_width - 1));
     for (auto& j : row) j = static_cast<std::uint32_t>(1 + rng.below(particles.size() - 1));
     if (trial % 5 == 0 && count >= 2) {  // a duplicate neighbour: equal times, the first must win
       row[count - 1] = row[0];
@@ -271,7 +271,6 @@ TEST_CASE("ls engine: the contact scan equals a scalar loop over pair_collision_
       q.x = xi + dir * sigma * (1.0 + 1e-13 * rng.uniform(-1, 1)) - q.v * (frame.now - q.t);
     }
     const ScanSubject subject{xi.x(), xi.y(), xi.z(), me.v.x(), me.v.y(), me.v.z(), me.a};
-    const ScanResult got = earliest_contact(particles.data(), row.data(), count, subject, frame);
 
     double expected_time = no_collision;
     std::uint32_t expected_index = count;
@@ -291,8 +290,12 @@ TEST_CASE("ls engine: the contact scan equals a scalar loop over pair_collision_
       }
     }
     if (expected_index < count) ++hits;
-    REQUIRE(got.index == expected_index);
-    REQUIRE(std::bit_cast<std::uint64_t>(got.time + 0.0) == std::bit_cast<std::uint64_t>(expected_time + 0.0));
+    for (const ScanIsa isa : {ScanIsa::Baseline, ScanIsa::Avx2}) {
+      if (!scan_isa_available(isa)) continue;
+      const ScanResult got = earliest_contact(particles.data(), row.data(), count, subject, frame, isa);
+      REQUIRE(got.index == expected_index);
+      REQUIRE(std::bit_cast<std::uint64_t>(got.time + 0.0) == std::bit_cast<std::uint64_t>(expected_time + 0.0));
+    }
   }
   REQUIRE(hits > 5000);
   REQUIRE(ties > 1000);
