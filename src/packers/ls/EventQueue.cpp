@@ -3,69 +3,41 @@
 #include "packers/ls/EventQueue.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace beadpack {
 
-EventQueue::EventQueue(std::size_t n) {
-  m_heap.resize(n);
-  m_pos.resize(n);
+EventQueue::EventQueue(std::size_t n) : m_size(n) {
+  while (m_leaves < n) m_leaves *= 2;
+  m_tree.assign(2 * m_leaves, padding());
   for (std::size_t i = 0; i < n; ++i) {
-    m_heap[i] = {std::numeric_limits<double>::infinity(), static_cast<std::uint32_t>(i)};
-    m_pos[i] = static_cast<std::uint32_t>(i);
+    m_tree[m_leaves + i] = key(std::numeric_limits<double>::infinity(), static_cast<std::uint32_t>(i));
   }
+  build();
 }
 
 void EventQueue::assign(std::span<const double> times) {
-  const std::size_t n = times.size();
-  m_heap.resize(n);
-  m_pos.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    m_heap[i] = {times[i], static_cast<std::uint32_t>(i)};
-    m_pos[i] = static_cast<std::uint32_t>(i);
+  if (times.size() != m_size || m_tree.empty()) *this = EventQueue(times.size());
+  for (std::size_t i = 0; i < m_size; ++i) {
+    // The integer order is the time order only from +0 up (EventQueue.hpp).
+    if (!(times[i] >= 0.0)) throw std::logic_error("EventQueue: an event time below 0 or not a number");
+    m_tree[m_leaves + i] = key(times[i], static_cast<std::uint32_t>(i));
   }
-  for (std::size_t k = n / arity + 1; k-- > 0;) sift_down(static_cast<std::uint32_t>(k));
+  build();
 }
 
-void EventQueue::sift_up(std::uint32_t pos) {
-  const Node node = m_heap[pos];
-  while (pos > 0) {
-    const std::uint32_t parent = (pos - 1) / arity;
-    if (!before(node, m_heap[parent])) break;
-    m_heap[pos] = m_heap[parent];
-    m_pos[m_heap[pos].id] = pos;
-    pos = parent;
-  }
-  m_heap[pos] = node;
-  m_pos[node.id] = pos;
-}
-
-void EventQueue::sift_down(std::uint32_t pos) {
-  const Node node = m_heap[pos];
-  const auto n = static_cast<std::uint32_t>(m_heap.size());
-  for (;;) {
-    const std::uint32_t first = arity * pos + 1;
-    if (first >= n) break;
-    // The earliest of up to four children (ties by id, as everywhere).
-    std::uint32_t child = first;
-    const std::uint32_t last = std::min(first + arity, n);
-    for (std::uint32_t c = first + 1; c < last; ++c) {
-      if (before(m_heap[c], m_heap[child])) child = c;
-    }
-    if (!before(m_heap[child], node)) break;
-    m_heap[pos] = m_heap[child];
-    m_pos[m_heap[pos].id] = pos;
-    pos = child;
-  }
-  m_heap[pos] = node;
-  m_pos[node.id] = pos;
+void EventQueue::build() {
+  for (std::size_t k = m_leaves; k-- > 1;) m_tree[k] = std::min(m_tree[2 * k], m_tree[2 * k + 1]);
 }
 
 bool EventQueue::valid() const {
-  const std::size_t n = m_heap.size();
-  if (m_pos.size() != n) return false;
-  for (std::size_t k = 0; k < n; ++k) {
-    if (m_pos[m_heap[k].id] != k) return false;
-    if (k > 0 && before(m_heap[k], m_heap[(k - 1) / arity])) return false;
+  if (m_tree.size() != 2 * m_leaves || m_leaves < m_size) return false;
+  for (std::size_t i = 0; i < m_leaves; ++i) {
+    const Key leaf = m_tree[m_leaves + i];
+    if (i < m_size ? (id_of(leaf) != i || !(time_of(leaf) >= 0.0)) : leaf != padding()) return false;
+  }
+  for (std::size_t k = 1; k < m_leaves; ++k) {
+    if (m_tree[k] != std::min(m_tree[2 * k], m_tree[2 * k + 1])) return false;
   }
   return true;
 }

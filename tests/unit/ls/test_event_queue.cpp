@@ -1,7 +1,9 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "core/Rng.hpp"
@@ -47,7 +49,8 @@ TEST_CASE("event queue agrees with a linear scan under random updates", "[ls][qu
     t[top] += 0.01 * static_cast<double>(rng.below(50));
     q.update(top, t[top]);
     const auto other = static_cast<std::uint32_t>(rng.below(n));
-    t[other] = t[top] - 0.01 * static_cast<double>(rng.below(10));
+    // (event times are never below 0: the queue orders the times' bits)
+    t[other] = std::max(0.0, t[top] - 0.01 * static_cast<double>(rng.below(10)));
     q.update(other, t[other]);
     if (step % 1000 == 0) REQUIRE(q.valid());
   }
@@ -73,4 +76,19 @@ TEST_CASE("event queue: the order depends only on the times (ties by id)", "[ls]
     a.update(id, 100.0 + k);
     b.update(id, 100.0 + k);
   }
+}
+
+TEST_CASE("event queue: zero, +infinity and a negative time", "[ls][queue]") {
+  // The queue compares the times' IEEE bits, valid from +0 up: −0 must count as +0, +∞ as
+  // the latest, and a negative time (never an event time) is refused by assign.
+  EventQueue q(3);
+  q.update(2, -0.0);
+  q.update(1, 0.0);
+  REQUIRE(q.top() == 1);  // equal times: the smaller id
+  q.update(1, std::numeric_limits<double>::infinity());
+  REQUIRE(q.top() == 2);
+  REQUIRE(q.top_time() == 0.0);
+  REQUIRE(q.valid());
+  const std::vector<double> bad{0.5, -1e-300, 2.0};
+  REQUIRE_THROWS_AS(q.assign(bad), std::logic_error);
 }
