@@ -3,7 +3,12 @@
 #pragma once
 
 // Contact laws of the soft-sphere DEM, one small evaluator per role (normal, tangential,
-// rolling), combined in one templated kernel (DemSolver.cpp).
+// rolling), combined in one templated kernel (DemSolver.cpp). Each law's formula is written
+// once, as a template over the number type T: double for one contact at a time, or a vector
+// of 2 or 4 doubles for as many contacts side by side (Lanes.hpp lists what a formula may use
+// on T). A branch of the formula is lanes::choose or lanes::scaled_where, so the scalar code
+// skips the side it does not take and a lane computes both and keeps its own: the same IEEE
+// operations, in the same order, for every T (no FMA), hence the same bits.
 //
 //   Normal, Hertz:  F = K δ^{3/2} + η √(m* K) δ^{1/4} δ̇,  K = 4/3 Y* √R*   (Tsuji et al. 1992,
 //                   Powder Technol. 71:239, doi:10.1016/0032-5910(92)88030-L: damping ∝ δ^{1/4}
@@ -27,10 +32,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include <Eigen/Geometry>
 
 #include "core/Vec3.hpp"
+#include "packers/dem/Lanes.hpp"
 
 // The evaluators are called from inside OpenMP-outlined loops, where GCC's inliner gives up
 // early; they are small and hot, so force them inline.
@@ -44,6 +51,11 @@
 
 namespace beadpack::dem {
 
+// The laws' templates take and return 32-byte vectors only when inlined into an AVX2 kernel
+// (see Lanes.hpp), so GCC's note that their ABI differs without AVX never applies.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 /// Contact state shared by the laws: overlap and the effective mass and radius of the pair.
 struct ContactGeometry {
   double overlap;        ///< δ > 0, m
@@ -53,25 +65,30 @@ struct ContactGeometry {
 };
 
 /// What a normal law returns: the force magnitude (repulsive > 0) and the tangential spring
-/// and dashpot constants the tangential law uses at this overlap.
-struct NormalResult {
-  double force;     ///< N, along −n on i; may be slightly negative at the end of a damped contact
-  double k_t;       ///< N/m
-  double gamma_t;   ///< N s/m
+/// and dashpot constants the tangential law uses at this overlap (T: one contact's double or
+/// a lane vector of several).
+template <class T>
+struct NormalResultOf {
+  T force;     ///< N, along −n on i; may be slightly negative at the end of a damped contact
+  T k_t;       ///< N/m
+  T gamma_t;   ///< N s/m
 };
+using NormalResult = NormalResultOf<double>;
 
 /// The constants of one pair contact that depend only on the two bodies (radii, masses), not
 /// on the overlap: computed once per neighbour-list build, so that a step pays no division
-/// for them.
-struct PairConstants {
-  double r_eff;            ///< R*, m
-  double stiffness;        ///< Hertz K = 4/3 Y* √R* (N/m^{3/2}); linear k_n (N/m)
-  double damping;          ///< Hertz η √(m* K) (N s/m^{5/4}); linear 2ξ √(k_n m*) (N s/m)
+/// for them (T: one contact's double or a lane vector of several).
+template <class T>
+struct PairConstantsOf {
+  T r_eff;            ///< R*, m
+  T stiffness;        ///< Hertz K = 4/3 Y* √R* (N/m^{3/2}); linear k_n (N/m)
+  T damping;          ///< Hertz η √(m* K) (N s/m^{5/4}); linear 2ξ √(k_n m*) (N s/m)
   /// dt (1/I_i + 1/I_j): the change of the relative spin per unit torque in one step
   /// (set by the solver; 0 from the normal laws), 1/(N m)
-  double spin_step = 0.0;
-  double inv_spin_step = 0.0;  ///< 1 / spin_step, N m
+  T spin_step{};
+  T inv_spin_step{};  ///< 1 / spin_step, N m
 };
+using PairConstants = PairConstantsOf<double>;
 
 /// Hertz normal law with speed-independent restitution.
 struct HertzNormal {
@@ -95,11 +112,14 @@ struct HertzNormal {
     return {r_eff, k, p.eta * std::sqrt(m_eff * k)};
   }
 
-  BEADPACK_HOT_INLINE NormalResult evaluate(const PairConstants& c, double overlap, double rate) const {
-    const double root = std::sqrt(overlap);
-    const double k_n = c.stiffness * root;  // secant stiffness K √δ, N/m
+  /// The force at overlap δ (m) and rate δ̇ (m/s) of a pair with constants `c`.
+  template <class T>
+  BEADPACK_HOT_INLINE NormalResultOf<T> evaluate(const PairConstantsOf<T>& c, std::type_identity_t<T> overlap,
+                                                 std::type_identity_t<T> rate) const {
+    const T root = lanes::sqrt_of(overlap);
+    const T k_n = c.stiffness * root;  // secant stiffness K √δ, N/m
     // η √(m* K) δ^{1/4} = η √(m* k_n): the damping that keeps e independent of the speed.
-    const double gamma_n = c.damping * std::sqrt(root);
+    const T gamma_n = c.damping * lanes::sqrt_of(root);
     return {k_n * overlap + gamma_n * rate, tangential_stiffness_ratio * k_n,
             gamma_n * p.tangential_damping_ratio};
   }
@@ -124,7 +144,10 @@ struct LinearNormal {
     return {r_eff, p.k_n, 2.0 * p.xi * std::sqrt(p.k_n * m_eff)};
   }
 
-  BEADPACK_HOT_INLINE NormalResult evaluate(const PairConstants& c, double overlap, double rate) const {
+  /// The force at overlap δ (m) and rate δ̇ (m/s) of a pair with constants `c`.
+  template <class T>
+  BEADPACK_HOT_INLINE NormalResultOf<T> evaluate(const PairConstantsOf<T>& c, std::type_identity_t<T> overlap,
+                                                 std::type_identity_t<T> rate) const {
     return {c.stiffness * overlap + c.damping * rate, kt_ratio * c.stiffness,
             c.damping * std::sqrt(kt_ratio)};
   }
@@ -141,31 +164,41 @@ struct TangentialSpring {
   Params p;
 
   /// Updates the spring `shear` (m, kept in the tangent plane) by the tangential slip
-  /// velocity `v_t` over `dt`, and returns the tangential force on i (N).
-  BEADPACK_HOT_INLINE Vec3 evaluate(Vec3& shear, const Vec3& n, const Vec3& v_t, const NormalResult& nr,
-                double dt) const {
+  /// velocity `v_t` over `dt`, and returns the tangential force on i (N). V3: Vec3, or
+  /// lanes::V of a lane vector for several contacts.
+  template <class V3, class T>
+  BEADPACK_HOT_INLINE V3 evaluate(V3& shear, const std::type_identity_t<V3>& n,
+                                  const std::type_identity_t<V3>& v_t, const NormalResultOf<T>& nr,
+                                  double dt) const {
+    static_assert(std::is_same_v<V3, lanes::Vec3Of<T>>, "shear and the normal result of one number type");
     // Rotate the stored spring into the current tangent plane, keeping its length, so that a
     // rotating contact carries its history (LIGGGHTS tangential_history does the same).
-    const double along = n.dot(shear);
-    shear -= n * along;
-    const double new2 = shear.squaredNorm();
-    if (new2 > 0.0) {
+    const T along = n.dot(shear);
+    V3 s = shear - n * along;
+    const T new2 = s.squaredNorm();
+    s = lanes::scaled_where(new2 > 0.0, s, [&]() BEADPACK_LANE_LAMBDA -> T {
       // |s_old|/|s_new| = √(1 + q), q = (n·s)²/|s_new|². The contact plane turns by ~1e-4 rad
       // a step, so q is ~1e-8: there the series 1 + q/2 − q²/8 is exact to q³/16 < 1e-16 and
       // costs no square root.
-      const double q = along * along / new2;
-      shear *= q <= 1e-5 ? 1.0 + q * (0.5 - 0.125 * q) : std::sqrt(1.0 + q);
-    }
-    shear += v_t * dt;
-    Vec3 f = -nr.k_t * shear - nr.gamma_t * v_t;
-    const double limit = p.mu * std::max(nr.force, 0.0);
-    const double f2 = f.squaredNorm();
-    if (f2 > limit * limit) {
-      // Sliding: the force sits on the Coulomb cone and the spring is reset to what gives it,
-      // so that the next step starts from the slider's force (LAMMPS gran/hertz/history).
-      f *= limit / std::sqrt(f2);
-      shear = (f + nr.gamma_t * v_t) * (-1.0 / nr.k_t);  // one division, not three
-    }
+      const T q = along * along / new2;
+      return lanes::choose(
+          q <= 1e-5, [&]() BEADPACK_LANE_LAMBDA -> T { return 1.0 + q * (0.5 - 0.125 * q); },
+          [&]() BEADPACK_LANE_LAMBDA -> T { return lanes::sqrt_of(T(1.0 + q)); });
+    });
+    s = s + v_t * dt;
+    V3 f = s * (-nr.k_t) - v_t * nr.gamma_t;
+    const T limit = p.mu * lanes::max_of(nr.force, 0.0);
+    const T f2 = f.squaredNorm();
+    const auto sliding = f2 > limit * limit;
+    // Sliding: the force sits on the Coulomb cone and the spring is reset to what gives it,
+    // so that the next step starts from the slider's force (LAMMPS gran/hertz/history).
+    f = lanes::scaled_where(sliding, f, [&]() BEADPACK_LANE_LAMBDA -> T { return limit / lanes::sqrt_of(f2); });
+    shear = lanes::choose(
+        sliding,
+        [&]() BEADPACK_LANE_LAMBDA -> V3 {
+          return (f + v_t * nr.gamma_t) * T(-1.0 / nr.k_t);  // one division, not three
+        },
+        [&]() BEADPACK_LANE_LAMBDA -> V3 { return s; });
     return f;
   }
 };
@@ -185,21 +218,29 @@ struct RollingModelA {
     return evaluate_stepped(n, w_rel, r_eff, normal_force, spin_step, 1.0 / spin_step);
   }
   /// The same with `spin_step` = dt (1/I_i + 1/I_j) and its inverse given (PairConstants).
-  BEADPACK_HOT_INLINE Vec3 evaluate_stepped(const Vec3& n, const Vec3& w_rel, double r_eff,
-                                            double normal_force, double spin_step,
-                                            double inv_spin_step) const {
-    const Vec3 w_roll = w_rel - n * n.dot(w_rel);  // torsion is not resisted (model A)
-    const double w2 = w_roll.squaredNorm();
-    const double torque = p.mu_r * r_eff * std::max(normal_force, 0.0);
+  /// T: double with V3 = Vec3, or a lane vector with V3 = lanes::V of it.
+  template <class T, class V3 = lanes::Vec3Of<T>>
+  BEADPACK_HOT_INLINE V3 evaluate_stepped(const std::type_identity_t<V3>& n,
+                                          const std::type_identity_t<V3>& w_rel, T r_eff,
+                                          std::type_identity_t<T> normal_force,
+                                          std::type_identity_t<T> spin_step,
+                                          std::type_identity_t<T> inv_spin_step) const {
+    const V3 w_roll = w_rel - n * n.dot(w_rel);  // torsion is not resisted (model A)
+    const T w2 = w_roll.squaredNorm();
+    const T torque = p.mu_r * r_eff * lanes::max_of(normal_force, 0.0);
     // The torque changes ω_i − ω_j by torque · spin_step per step: never more than the spin
     // itself, so the resistance stops a rolling sphere instead of reversing it. In a bed at
     // rest that cap is the common case, and it needs neither the spin's length nor a
     // division; zero spin gives zero torque through it.
-    const double step_change = torque * spin_step;
-    if (step_change * step_change < w2) return w_roll * (-torque / std::sqrt(w2));
-    return w_roll * -inv_spin_step;
+    const T step_change = torque * spin_step;
+    return w_roll * lanes::choose(
+                        step_change * step_change < w2,
+                        [&]() BEADPACK_LANE_LAMBDA -> T { return -torque / lanes::sqrt_of(w2); },
+                        [&]() BEADPACK_LANE_LAMBDA -> T { return -inv_spin_step; });
   }
 };
+
+#pragma GCC diagnostic pop
 
 /// η of HertzNormal that makes a binary collision return restitution `e` ∈ (0, 1]: the root of
 /// e(η) = e, where e(η) comes from the dimensionless impact x'' = −x^{3/2} − η x^{1/4} x',

@@ -105,106 +105,54 @@ struct Kernel {
       return m;
     }
 
-    // The force of contact `c` (i with j) on i, n × F_t and the rolling torque on i.
-    BEADPACK_HOT_INLINE void evaluate(const Candidate& c, PairOut& o) const {
-      const std::uint32_t i = c.i;
-      const double ri = r[i];
-      const std::uint32_t j = c.j;
-      const double rsum = ri + r[j];
-      const double dist = std::sqrt(c.dist2);
-      const Vec3 nrm = c.d * (1.0 / dist);
-      const Vec3 v_rel = v[i] - v[j] + (ri * w[i] + r[j] * w[j]).cross(nrm);
-      const double rate = v_rel.dot(nrm);
-      const PairConstants& k = constants[c.p];
-      const NormalResult nr = normal.evaluate(k, rsum - dist, rate);
-      Vec3 f = -nr.force * nrm;
-      if constexpr (Tangential) {
-        const Vec3 v_t = v_rel - rate * nrm;
-        const Vec3 ft = tangential.evaluate(shear[c.p], nrm, v_t, nr, dt);
-        f += ft;
-        o.cross = nrm.cross(ft);
-      }
-      if constexpr (Rolling) {
-        o.roll = rolling.evaluate_stepped(nrm, w[i] - w[j], k.r_eff, nr.force, k.spin_step, k.inv_spin_step);
-      }
-      o.force = f;
-    }
-
-    // L::width contacts at once, one per lane (lanes::Sse2: 2, lanes::Avx2: 4): the
-    // per-contact chain of square roots and divisions is long and serial, and independent
-    // chains side by side keep the divider busy. Branches become selects, so both sides of the
-    // sliding and the rolling cap are computed; each lane carries out the same IEEE operations
-    // as `evaluate`, in the same order (test_determinism compares them bit for bit).
+    // The force of contacts c[0, L::width) on i, n × F_t and the rolling torque on i into
+    // *o[l], one contact per lane (lanes::One: 1, Sse2: 2, Avx2: 4). The formula is one for
+    // every L, and so are the laws it calls (ContactLaws.hpp): each lane carries out the IEEE
+    // operations of the one-lane kernel, in its order (test_determinism compares them bit for
+    // bit). Several lanes pay because the per-contact chain of square roots and divisions is
+    // long and serial, and independent chains side by side keep the divider busy; branches
+    // become selects there, so both sides of the sliding and the rolling cap are computed.
     template <class L>
     BEADPACK_LANE_INLINE void evaluate_lanes(const Candidate* c, PairOut* const* o) const {
       using D = typename L::D;
-      using V3 = lanes::V<D>;
-      const D ri = lanes::load<L>([&](int l) { return r[c[l].i]; });
-      const D rj = lanes::load<L>([&](int l) { return r[c[l].j]; });
-      const auto constant = [&](double PairConstants::*field) BEADPACK_HOT_LAMBDA {
-        return lanes::load<L>([&](int l) { return constants[c[l].p].*field; });
+      using V3 = lanes::Vec3Of<D>;
+      const auto constant = [&](double PairConstants::*field) BEADPACK_LANE_LAMBDA {
+        return lanes::load<L>([&](int l) BEADPACK_LANE_LAMBDA { return constants[c[l].p].*field; });
       };
+      const D ri = lanes::load<L>([&](int l) BEADPACK_LANE_LAMBDA { return r[c[l].i]; });
+      const D rj = lanes::load<L>([&](int l) BEADPACK_LANE_LAMBDA { return r[c[l].j]; });
       const D rsum = ri + rj;
-      const D dist = L::sqrt(lanes::load<L>([&](int l) { return c[l].dist2; }));
-      const V3 nrm = lanes::load3<L>([&](int l) -> const Vec3& { return c[l].d; }) * (1.0 / dist);
-      const V3 wi = lanes::load3<L>([&](int l) -> const Vec3& { return w[c[l].i]; });
-      const V3 wj = lanes::load3<L>([&](int l) -> const Vec3& { return w[c[l].j]; });
-      const V3 vi = lanes::load3<L>([&](int l) -> const Vec3& { return v[c[l].i]; });
-      const V3 vj = lanes::load3<L>([&](int l) -> const Vec3& { return v[c[l].j]; });
-      const V3 v_rel = (vi - vj) + (wi * ri + wj * rj).cross(nrm);
+      const D dist = lanes::sqrt_of(lanes::load<L>([&](int l) BEADPACK_LANE_LAMBDA { return c[l].dist2; }));
+      const V3 nrm = lanes::load3<L>([&](int l) BEADPACK_LANE_LAMBDA -> const Vec3& { return c[l].d; }) * D(1.0 / dist);
+      const V3 wi = lanes::load3<L>([&](int l) BEADPACK_LANE_LAMBDA -> const Vec3& { return w[c[l].i]; });
+      const V3 wj = lanes::load3<L>([&](int l) BEADPACK_LANE_LAMBDA -> const Vec3& { return w[c[l].j]; });
+      const V3 vi = lanes::load3<L>([&](int l) BEADPACK_LANE_LAMBDA -> const Vec3& { return v[c[l].i]; });
+      const V3 vj = lanes::load3<L>([&](int l) BEADPACK_LANE_LAMBDA -> const Vec3& { return v[c[l].j]; });
+      const V3 v_rel = V3(vi - vj) + V3(wi * ri + wj * rj).cross(nrm);
       const D rate = v_rel.dot(nrm);
-      const D overlap = rsum - dist;
-      const D zero = L::splat(0.0);
-      const D one = L::splat(1.0);
-      D force;
-      D k_t;
-      D gamma_t;
-      if constexpr (std::is_same_v<Normal, HertzNormal>) {
-        const D root = L::sqrt(overlap);
-        const D k_n = constant(&PairConstants::stiffness) * root;
-        const D gamma_n = constant(&PairConstants::damping) * L::sqrt(root);
-        force = k_n * overlap + gamma_n * rate;
-        k_t = normal.tangential_stiffness_ratio * k_n;
-        gamma_t = gamma_n * normal.p.tangential_damping_ratio;
-      } else {
-        const D k_n = constant(&PairConstants::stiffness);
-        const D damping = constant(&PairConstants::damping);
-        force = k_n * overlap + damping * rate;
-        k_t = LinearNormal::kt_ratio * k_n;
-        gamma_t = damping * std::sqrt(LinearNormal::kt_ratio);
-      }
-      V3 f = nrm * (-force);
+      // Each constant is gathered where a law first needs it: gathered all at once, the
+      // rolling ones would stay live across the tangential law (more spills in the lanes).
+      PairConstantsOf<D> k{};
+      k.stiffness = constant(&PairConstants::stiffness);
+      k.damping = constant(&PairConstants::damping);
+      const NormalResultOf<D> nr = normal.evaluate(k, rsum - dist, rate);
+      V3 f = nrm * D(-nr.force);
       if constexpr (Tangential) {
         const V3 v_t = v_rel - nrm * rate;
-        V3 sh = lanes::load3<L>([&](int l) -> const Vec3& { return shear[c[l].p]; });
-        const D along = nrm.dot(sh);
-        sh = sh - nrm * along;
-        const D new2 = sh.squared_norm();
-        const D q = along * along / new2;
-        const D turn = q <= 1e-5 ? one + q * (0.5 - 0.125 * q) : L::sqrt(one + q);
-        sh = sh * (new2 > zero ? turn : one);
-        sh = sh + v_t * dt;
-        V3 ft = sh * (-k_t) - v_t * gamma_t;
-        const D limit = tangential.p.mu * (force < zero ? zero : force);
-        const D f2 = ft.squared_norm();
-        const auto sliding = f2 > limit * limit;
-        ft = ft * (sliding ? limit / L::sqrt(f2) : one);
-        sh = V3::select(sliding, (ft + v_t * gamma_t) * (-1.0 / k_t), sh);
-        lanes::store3<L>(sh, [&](int l) -> Vec3& { return shear[c[l].p]; });
+        V3 sh = lanes::load3<L>([&](int l) BEADPACK_LANE_LAMBDA -> const Vec3& { return shear[c[l].p]; });
+        const V3 ft = tangential.evaluate(sh, nrm, v_t, nr, dt);
+        lanes::store3<L>(sh, [&](int l) BEADPACK_LANE_LAMBDA -> Vec3& { return shear[c[l].p]; });
         f = f + ft;
-        lanes::store3<L>(nrm.cross(ft), [&](int l) -> Vec3& { return o[l]->cross; });
+        lanes::store3<L>(nrm.cross(ft), [&](int l) BEADPACK_LANE_LAMBDA -> Vec3& { return o[l]->cross; });
       }
       if constexpr (Rolling) {
-        const V3 w_rel = wi - wj;
-        const V3 w_roll = w_rel - nrm * nrm.dot(w_rel);
-        const D w2 = w_roll.squared_norm();
-        const D torque = rolling.p.mu_r * constant(&PairConstants::r_eff) * (force < zero ? zero : force);
-        const D step_change = torque * constant(&PairConstants::spin_step);
-        const D scale = step_change * step_change < w2 ? -torque / L::sqrt(w2)
-                                                        : -constant(&PairConstants::inv_spin_step);
-        lanes::store3<L>(w_roll * scale, [&](int l) -> Vec3& { return o[l]->roll; });
+        k.r_eff = constant(&PairConstants::r_eff);
+        k.spin_step = constant(&PairConstants::spin_step);
+        k.inv_spin_step = constant(&PairConstants::inv_spin_step);
+        lanes::store3<L>(rolling.evaluate_stepped(nrm, wi - wj, k.r_eff, nr.force, k.spin_step, k.inv_spin_step),
+                         [&](int l) BEADPACK_LANE_LAMBDA -> Vec3& { return o[l]->roll; });
       }
-      lanes::store3<L>(f, [&](int l) -> Vec3& { return o[l]->force; });
+      lanes::store3<L>(f, [&](int l) BEADPACK_LANE_LAMBDA -> Vec3& { return o[l]->force; });
     }
 
     // Contacts c[0, m) into slot(k): L::width at a time, the rest two at a time and one
@@ -225,7 +173,10 @@ struct Kernel {
           evaluate_lanes<lanes::Sse2>(c + k, o);
         }
       }
-      for (; k < m; ++k) evaluate(c[k], slot(k));
+      for (; k < m; ++k) {
+        PairOut* o[1] = {&slot(k)};
+        evaluate_lanes<lanes::One>(c + k, o);
+      }
     }
   };
 

@@ -16,8 +16,9 @@
 //
 // Contacts: each list row is first compacted to the entries in contact, then the contacts of
 // a batch of rows are evaluated four (AVX2, where the CPU has it) or two (SSE2) at a time,
-// one per vector lane (Lanes.hpp), with the scalar kernel's IEEE operations: the lanes change
-// the speed, never the bits.
+// one per vector lane (Lanes.hpp), by the one formula that also evaluates them one at a time
+// (each law is a template over the number type, ContactLaws.hpp): every lane does the IEEE
+// operations of the one-at-a-time kernel, so the lanes change the speed, never the bits.
 
 #include <cstddef>
 #include <cstdint>

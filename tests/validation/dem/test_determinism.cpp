@@ -26,9 +26,12 @@ constexpr double density = 1660.0;
 // 160 beads of 1–1.25 mm radius dropped from a jittered lattice into a box (periodic in x
 // when asked), with friction and rolling resistance: a pile with many lasting, sliding and
 // rolling contacts within a few thousand steps.
-DemSolver pile(bool periodic_x, bool rebuild_every_step, bool threaded, int pair_lanes = 2) {
+DemSolver pile(bool periodic_x, bool rebuild_every_step, bool threaded, int pair_lanes = 2,
+               Material::NormalModel law = Material::NormalModel::Hertz) {
   Material m;
+  m.normal_model = law;
   m.youngs_modulus = 1.0e7;
+  m.stiffness = 2.0e3;  // linear only: a contact of π √(m*/k) ≈ 0.13 ms, ~65 steps of 2 µs
   m.restitution = 0.5;
   m.friction = 0.3;
   m.wall_friction = 0.3;
@@ -114,6 +117,24 @@ TEST_CASE("contacts two and four at a time (SSE2, AVX2 lanes) give the bits of t
         many.advance(12000);
         REQUIRE(same_state(one, many));
       }
+    }
+  }
+}
+
+TEST_CASE("the linear law on two and four lanes gives the bits of the one-at-a-time kernel",
+          "[dem][validation]") {
+  // The same formula (ContactLaws.hpp) for the other normal law: one closed-box pile, on one
+  // thread and on two.
+  for (bool threaded : {false, true}) {
+    omp_set_num_threads(threaded ? 2 : 1);
+    DemSolver one = pile(false, false, threaded, 1, Material::NormalModel::Linear);
+    one.advance(12000);
+    REQUIRE(loaded_springs(one) > 10);  // 13 here: fewer lasting contacts than Hertz's pile
+    for (int lanes : {2, 4}) {
+      INFO("pair_lanes " << lanes << ", threaded " << threaded);
+      DemSolver many = pile(false, false, threaded, lanes, Material::NormalModel::Linear);
+      many.advance(12000);
+      REQUIRE(same_state(one, many));
     }
   }
 }
