@@ -13,6 +13,7 @@
 #include "packers/Packer.hpp"
 #include "scene/Population.hpp"
 #include "scene/SceneFile.hpp"
+#include "support/SceneText.hpp"
 #include "support/Tolerances.hpp"
 
 using namespace beadpack;
@@ -22,21 +23,7 @@ namespace {
 
 // A small binary bed (size ratio ~3, 10 vol% small: ~125 L and ~375 S beads, ~12 mm deep)
 // that every packer finishes in seconds.
-const char* small_scene = R"(
-name = "conformance"
-[container]
-shape = "cylinder"
-diameter = 0.012
-height = 0.04
-[[species]]
-name = "L"
-density = 1660.0
-diameter = { distribution = "normal", mean = 2.25e-3, sd = 0.11e-3, min = 2.0e-3, max = 2.5e-3 }
-[[species]]
-name = "S"
-density = 1660.0
-diameter = { distribution = "normal", mean = 0.75e-3, sd = 0.08e-3, min = 0.5e-3, max = 1.0e-3 }
-[composition]
+const std::string small_scene = test::paper_binary_scene_opening("conformance", 0.012, 0.04) + R"([composition]
 volume_fractions = { L = 0.9, S = 0.1 }
 count = 500
 [material]

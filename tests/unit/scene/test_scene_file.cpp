@@ -8,6 +8,7 @@
 #include "core/Errors.hpp"
 #include "scene/Population.hpp"
 #include "scene/SceneFile.hpp"
+#include "support/SceneText.hpp"
 
 using namespace beadpack;
 using Catch::Matchers::Contains;
@@ -15,21 +16,9 @@ using Catch::Matchers::WithinRel;
 
 namespace {
 // The smallest valid scene; each bad case below changes one thing.
-const std::string base_scene = R"(
-name = "t"
-[container]
-shape = "cylinder"
-diameter = 0.035
-height = 0.12
-[[species]]
-name = "L"
-density = 1660.0
-diameter = { distribution = "normal", mean = 2.25e-3, sd = 0.11e-3, min = 2.0e-3, max = 2.5e-3 }
-[[species]]
-name = "S"
-density = 1660.0
-diameter = { distribution = "uniform", min = 0.5e-3, max = 1.0e-3 }
-[composition]
+const std::string base_scene =
+    test::paper_binary_scene_opening("t", 0.035, 0.12, "{ distribution = \"uniform\", min = 0.5e-3, max = 1.0e-3 }") +
+    R"([composition]
 volume_fractions = { L = 0.75, S = 0.25 }
 count = 5000
 [material]
