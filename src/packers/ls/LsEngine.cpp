@@ -40,11 +40,12 @@ constexpr std::int32_t no_partner = -1;
 constexpr std::int32_t exit_event = -2;
 constexpr std::int32_t first_wall = -3;  // wall w is first_wall − w
 constexpr std::uint32_t min_capacity = 16;
-// Rows are read four entries at a time (earliest_contact), so a block's capacity is a
-// multiple of scan_width and every slot holds a valid index.
-static_assert(min_capacity % scan_width == 0);
+// Rows are read four entries at a time (earliest_contact), so every slot of a block holds a
+// valid index; blocks are whole cache lines (16 indices), so a row starts on a line.
+constexpr std::uint32_t row_align = static_cast<std::uint32_t>(cache_line_bytes / sizeof(std::uint32_t));
+static_assert(row_align % scan_width == 0 && min_capacity % row_align == 0);
 std::uint32_t block_capacity(std::uint32_t count) {
-  return (std::max(min_capacity, 2 * count) + (scan_width - 1)) & ~(scan_width - 1);
+  return (std::max(min_capacity, 2 * count) + (row_align - 1)) & ~(row_align - 1);
 }
 
 }  // namespace
@@ -89,10 +90,11 @@ LsEngine::LsEngine(LsState state, const LsControl& control) : m_s(std::move(stat
       m_s.neighbourhoods[i] = {p.x, neighbourhood_radius(p.a, s_now)};
     }
   }
-  m_events.assign(n, {no_collision, no_partner, 0});
+  m_events.assign(n, {no_partner, 0});
   m_count.assign(n, 0);
   m_mark.assign(n, 0);
   m_queue = EventQueue(n);
+  m_prefetch = n * sizeof(LsParticle) > prefetch_above_bytes;
   m_window_target = std::max<std::int64_t>(1, std::llround(m_c.window_collisions * static_cast<double>(n)));
   m_kinetic = kinetic_energy();
   if (m_s.window_collisions == 0 && m_s.window_virial == 0.0) {
@@ -213,7 +215,7 @@ void LsEngine::compact_pool() {
   std::size_t needed = 0;
   for (const Block& b : m_blocks) needed += block_capacity(b.count);
   if (m_pool.size() < 3 * needed) return;
-  std::vector<std::uint32_t> pool;
+  decltype(m_pool) pool;
   pool.reserve(needed);
   for (Block& b : m_blocks) {
     const std::uint32_t capacity = block_capacity(b.count);
@@ -392,12 +394,22 @@ LsEngine::Event LsEngine::predict(std::uint32_t i) const {
   return best;
 }
 
+// The records the next predictions will read, requested all at once: the scan's loop would
+// reach the later ones only after the earlier ones retire, so their cache misses would come
+// one group after another instead of together.
+void LsEngine::prefetch_neighbours(std::uint32_t i) const {
+  const Block& b = m_blocks[i];
+  const std::uint32_t* row = m_pool.data() + b.offset;
+  for (std::uint32_t k = 0; k < b.count; ++k) __builtin_prefetch(m_s.particles.data() + row[k]);
+}
+
 void LsEngine::predict_all() {
   const std::size_t n = m_s.particles.size();
   std::vector<double> times(n);
   for (std::uint32_t i = 0; i < n; ++i) {
-    m_events[i] = predict(i);
-    times[i] = m_events[i].time;
+    const Event e = predict(i);
+    m_events[i] = {e.partner, e.partner_count};
+    times[i] = e.time;
   }
   m_queue.assign(times);
 }
@@ -507,16 +519,22 @@ LsStop LsEngine::run(std::int64_t max_events) {
   const double kinetic_limit = (1.0 + m_c.rescale_tolerance) * m_s.kinetic_target;
   for (std::int64_t k = 0; k < max_events; ++k) {
     const std::uint32_t i = m_queue.top();
-    const Event e = m_events[i];
-    if (!(e.time < no_collision)) return LsStop::Frozen;
-    m_s.time = e.time;
+    const double time = m_queue.top_time();
+    if (!(time < no_collision)) return LsStop::Frozen;
+    const Pending e = m_events[i];
+    m_s.time = time;
     if (e.partner >= 0) {
       const auto j = static_cast<std::uint32_t>(e.partner);
       if (m_count[j] != e.partner_count) {
         // j has collided since: the prediction is void (lazy invalidation).
         ++m_s.stale;
+        if (m_prefetch) prefetch_neighbours(i);
         schedule(i);
         continue;
+      }
+      if (m_prefetch) {
+        prefetch_neighbours(i);
+        prefetch_neighbours(j);
       }
       collide(i, j);
       ++m_s.events;

@@ -17,6 +17,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/CacheAligned.hpp"
 #include "neighbors/CellGrid.hpp"
 #include "packers/ls/ContactScan.hpp"
 #include "packers/ls/EventQueue.hpp"
@@ -86,8 +87,14 @@ class LsEngine {
  private:
   struct Event {
     double time;
-    std::int32_t partner;         // ≥ 0: sphere; otherwise kExit or a wall code
+    std::int32_t partner;         // ≥ 0: sphere; otherwise exit_event or a wall code
     std::uint32_t partner_count;  // the partner's collision count when predicted
+  };
+  // What m_events keeps of an Event: its time is in the queue. Eight bytes, so that at
+  // 10^5 spheres the array stays in cache (the first read of every event).
+  struct Pending {
+    std::int32_t partner;
+    std::uint32_t partner_count;
   };
   static constexpr std::size_t max_walls = 8;  // a cylinder and its two lids, or a box's six
   struct Wall {
@@ -128,10 +135,15 @@ class LsEngine {
   Event predict(std::uint32_t i) const;
   void schedule(std::uint32_t i) {
     const Event e = predict(i);
-    m_events[i] = e;
+    m_events[i] = {e.partner, e.partner_count};
     m_queue.update(i, e.time);
   }
   void predict_all();
+  void prefetch_neighbours(std::uint32_t i) const;
+  /// Spheres whose records exceed this (a typical L2 cache) are prefetched before each
+  /// prediction; below it they are in cache anyway and the prefetches only cost.
+  static constexpr std::size_t prefetch_above_bytes = std::size_t{1} << 20;
+  bool m_prefetch = false;
   void check_start() const;
   void collide(std::uint32_t i, std::uint32_t j);
   void hit_wall(std::uint32_t i, std::size_t wall);
@@ -150,13 +162,15 @@ class LsEngine {
 
   LsState m_s;
   LsControl m_c;
-  std::vector<Event> m_events;
+  std::vector<Pending> m_events;
   std::vector<std::uint32_t> m_count;
   EventQueue m_queue;
   std::vector<Wall> m_walls;
 
   std::vector<Block> m_blocks;
-  std::vector<std::uint32_t> m_pool;
+  // Rows start on a cache line (block capacities are multiples of 16 indices), so a list of
+  // up to 16 neighbours is one line.
+  std::vector<std::uint32_t, CacheAlignedAllocator<std::uint32_t>> m_pool;
 
   std::optional<CellGrid> m_grid;       // neighbourhood centres as of the last rebuild
   std::vector<Vec3> m_grid_centre;
