@@ -120,13 +120,22 @@ static_assert(sizeof(LsParticle) == 64, "the scan loads a sphere as two 32-byte 
     best_index = earlier ? lane : best_index;
   }
 
-  ScanResult result{infinity, count};
-  for (int l = 0; l < width; ++l) {
-    const auto index = static_cast<std::uint32_t>(best_index[l]);
-    if (best[l] < result.time || (best[l] == result.time && index < result.index)) result = {best[l], index};
-  }
-  if (!(result.time < infinity)) result = {infinity, count};
-  return result;
+  // The earliest lane, then the smallest index among the lanes holding it, by swapping
+  // pairs and halves (no branch: which lane wins is a coin toss). A lane never holds an
+  // index past count unless its time is +∞.
+  const auto lane_min = [](V v) {
+    V m = v < __builtin_shuffle(v, M{1, 0, 3, 2}) ? v : __builtin_shuffle(v, M{1, 0, 3, 2});
+    const V halves = __builtin_shuffle(m, M{2, 3, 0, 1});
+    return m < halves ? m : halves;
+  };
+  const V earliest = lane_min(best);
+  M index = best == earliest ? best_index : end;
+  const M index_pairs = __builtin_shuffle(index, M{1, 0, 3, 2});
+  index = index < index_pairs ? index : index_pairs;
+  const M index_halves = __builtin_shuffle(index, M{2, 3, 0, 1});
+  index = index < index_halves ? index : index_halves;
+  if (!(earliest[0] < infinity)) return {infinity, count};
+  return {earliest[0], static_cast<std::uint32_t>(index[0])};
 }
 
 // One entry per instruction set, the same arithmetic. fp-contract=off: no fused multiply-add
