@@ -90,8 +90,7 @@ LsEngine::LsEngine(LsState state, const LsControl& control) : m_s(std::move(stat
       m_s.neighbourhoods[i] = {p.x, neighbourhood_radius(p.a, s_now)};
     }
   }
-  m_events.assign(n, {no_partner, 0});
-  m_count.assign(n, 0);
+  m_slot.assign(n, {{no_partner, 0}, 0, {0, 0, 0}});
   m_mark.assign(n, 0);
   m_queue = EventQueue(n);
   m_prefetch = n * sizeof(LsParticle) > prefetch_above_bytes;
@@ -114,7 +113,7 @@ void LsEngine::check_start() const {
   for (std::uint32_t i = 0; i < m_s.particles.size(); ++i) {
     const LsParticle& p = m_s.particles[i];
     const Vec3 xi = p.x + p.v * (m_s.time - p.t);
-    const Block& b = m_blocks[i];
+    const Block& b = m_slot[i].block;
     for (std::uint32_t k = 0; k < b.count; ++k) {
       const std::uint32_t j = m_pool[b.offset + k];
       const LsParticle& q = m_s.particles[j];
@@ -173,20 +172,20 @@ void LsEngine::build_lists() {
   domain.periodic = m_periodic;
   // Neighbourhoods overlap when |c_i − c_j| < R_i + R_j: the builder's criterion with skin 0.
   const NeighborList list = build_neighbor_list(domain, centre, radius, 0.0, NeighborList::Kind::Full);
-  m_blocks.resize(n);
+  m_slot.resize(n);
   m_pool.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const auto row = list.of(i);
     const auto count = static_cast<std::uint32_t>(row.size());
     const std::uint32_t capacity = block_capacity(count);
-    m_blocks[i] = {static_cast<std::uint32_t>(m_pool.size()), count, capacity};
+    m_slot[i].block = {static_cast<std::uint32_t>(m_pool.size()), count, capacity};
     m_pool.insert(m_pool.end(), row.begin(), row.end());
     m_pool.resize(m_pool.size() + (capacity - count), 0);
   }
 }
 
 void LsEngine::add_neighbour(std::uint32_t owner, std::uint32_t j) {
-  Block& b = m_blocks[owner];
+  Block& b = m_slot[owner].block;
   if (b.count == b.capacity) {
     // Move the block to the end of the pool with twice the room; the hole is reclaimed by
     // compact_pool at the next rescaling.
@@ -200,7 +199,7 @@ void LsEngine::add_neighbour(std::uint32_t owner, std::uint32_t j) {
 }
 
 void LsEngine::remove_neighbour(std::uint32_t owner, std::uint32_t j) {
-  Block& b = m_blocks[owner];
+  Block& b = m_slot[owner].block;
   std::uint32_t* row = m_pool.data() + b.offset;
   for (std::uint32_t k = 0; k < b.count; ++k) {
     if (row[k] == j) {
@@ -213,11 +212,12 @@ void LsEngine::remove_neighbour(std::uint32_t owner, std::uint32_t j) {
 
 void LsEngine::compact_pool() {
   std::size_t needed = 0;
-  for (const Block& b : m_blocks) needed += block_capacity(b.count);
+  for (const Slot& slot : m_slot) needed += block_capacity(slot.block.count);
   if (m_pool.size() < 3 * needed) return;
   decltype(m_pool) pool;
   pool.reserve(needed);
-  for (Block& b : m_blocks) {
+  for (Slot& slot : m_slot) {
+    Block& b = slot.block;
     const std::uint32_t capacity = block_capacity(b.count);
     const auto offset = static_cast<std::uint32_t>(pool.size());
     pool.insert(pool.end(), m_pool.begin() + b.offset, m_pool.begin() + b.offset + b.count);
@@ -279,7 +279,7 @@ void LsEngine::renew(std::uint32_t i) {
   const std::uint64_t new_mark = m_epoch + 1;
   m_epoch += 2;
   {
-    const Block& b = m_blocks[i];
+    const Block& b = m_slot[i].block;
     for (std::uint32_t k = 0; k < b.count; ++k) m_mark[m_pool[b.offset + k]] = old_mark;
   }
   m_scratch.clear();
@@ -296,27 +296,27 @@ void LsEngine::renew(std::uint32_t i) {
     m_mark[j] = new_mark;
   });
   {
-    const Block b = m_blocks[i];
+    const Block b = m_slot[i].block;
     for (std::uint32_t k = 0; k < b.count; ++k) {
       const std::uint32_t j = m_pool[b.offset + k];
       if (m_mark[j] == old_mark) remove_neighbour(j, i);
     }
   }
-  Block& b = m_blocks[i];
+  Block& b = m_slot[i].block;
   b.count = 0;
   for (std::uint32_t j : m_scratch) add_neighbour(i, j);
 }
 
 double LsEngine::mean_neighbours() const {
   double total = 0.0;
-  for (const Block& b : m_blocks) total += b.count;
-  return m_blocks.empty() ? 0.0 : total / static_cast<double>(m_blocks.size());
+  for (const Slot& slot : m_slot) total += slot.block.count;
+  return m_slot.empty() ? 0.0 : total / static_cast<double>(m_slot.size());
 }
 
 bool LsEngine::neighbour_lists_consistent() const {
   const std::size_t n = m_s.particles.size();
   for (std::uint32_t i = 0; i < n; ++i) {
-    const Block& b = m_blocks[i];
+    const Block& b = m_slot[i].block;
     std::vector<std::uint32_t> row(m_pool.begin() + b.offset, m_pool.begin() + b.offset + b.count);
     std::sort(row.begin(), row.end());
     if (std::adjacent_find(row.begin(), row.end()) != row.end()) return false;
@@ -377,13 +377,13 @@ LsEngine::Event LsEngine::predict(std::uint32_t i) const {
   }
 
   Event best{no_collision, no_partner, 0};
-  const Block b = m_blocks[i];
+  const Block b = m_slot[i].block;
   const std::uint32_t* row = m_pool.data() + b.offset;
   const ScanSubject subject{xi.x(), xi.y(), xi.z(), vi.x(), vi.y(), vi.z(), ai};
   const ScanFrame frame{now, s_now, gamma, {m_length.x(), m_length.y(), m_length.z()},
                         {m_image_inverse.x(), m_image_inverse.y(), m_image_inverse.z()}};
   const ScanResult first = earliest_contact(m_s.particles.data(), row, b.count, subject, frame, m_c.scan_isa);
-  if (first.index < b.count) best = {first.time, static_cast<std::int32_t>(row[first.index]), m_count[row[first.index]]};
+  if (first.index < b.count) best = {first.time, static_cast<std::int32_t>(row[first.index]), m_slot[row[first.index]].collisions};
 
   const double t_exit = now + tau_exit;
   if (t_exit < best.time) best = {t_exit, exit_event, 0};
@@ -398,7 +398,7 @@ LsEngine::Event LsEngine::predict(std::uint32_t i) const {
 // reach the later ones only after the earlier ones retire, so their cache misses would come
 // one group after another instead of together.
 void LsEngine::prefetch_neighbours(std::uint32_t i) const {
-  const Block& b = m_blocks[i];
+  const Block& b = m_slot[i].block;
   const std::uint32_t* row = m_pool.data() + b.offset;
   for (std::uint32_t k = 0; k < b.count; ++k) __builtin_prefetch(m_s.particles.data() + row[k]);
 }
@@ -408,7 +408,7 @@ void LsEngine::predict_all() {
   std::vector<double> times(n);
   for (std::uint32_t i = 0; i < n; ++i) {
     const Event e = predict(i);
-    m_events[i] = {e.partner, e.partner_count};
+    m_slot[i].event = {e.partner, e.partner_count};
     times[i] = e.time;
   }
   m_queue.assign(times);
@@ -451,8 +451,8 @@ void LsEngine::collide(std::uint32_t i, std::uint32_t j) {
   q.v += (0.5 * delta) * n;
   m_kinetic += 0.5 * delta * vn + 0.25 * delta * delta;
   m_s.window_virial += sigma * 0.5 * delta;
-  ++m_count[i];
-  ++m_count[j];
+  ++m_slot[i].collisions;
+  ++m_slot[j].collisions;
 }
 
 void LsEngine::hit_wall(std::uint32_t i, std::size_t w) {
@@ -490,7 +490,7 @@ void LsEngine::hit_wall(std::uint32_t i, std::size_t w) {
   const double impulse = w_in - w_out;
   m_s.window_virial += ri * impulse;
   m_s.wall_impulse += impulse;
-  ++m_count[i];
+  ++m_slot[i].collisions;
 }
 
 std::optional<LsStop> LsEngine::close_window() {
@@ -521,11 +521,11 @@ LsStop LsEngine::run(std::int64_t max_events) {
     const std::uint32_t i = m_queue.top();
     const double time = m_queue.top_time();
     if (!(time < no_collision)) return LsStop::Frozen;
-    const Pending e = m_events[i];
+    const Pending e = m_slot[i].event;
     m_s.time = time;
     if (e.partner >= 0) {
       const auto j = static_cast<std::uint32_t>(e.partner);
-      if (m_count[j] != e.partner_count) {
+      if (m_slot[j].collisions != e.partner_count) {
         // j has collided since: the prediction is void (lazy invalidation).
         ++m_s.stale;
         if (m_prefetch) prefetch_neighbours(i);

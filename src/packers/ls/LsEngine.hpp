@@ -90,7 +90,7 @@ class LsEngine {
     std::int32_t partner;         // ≥ 0: sphere; otherwise exit_event or a wall code
     std::uint32_t partner_count;  // the partner's collision count when predicted
   };
-  // What m_events keeps of an Event: its time is in the queue. Eight bytes, so that at
+  // What a sphere's Slot keeps of an Event: its time is in the queue. Eight bytes, so that at
   // 10^5 spheres the array stays in cache (the first read of every event).
   struct Pending {
     std::int32_t partner;
@@ -135,7 +135,7 @@ class LsEngine {
   Event predict(std::uint32_t i) const;
   void schedule(std::uint32_t i) {
     const Event e = predict(i);
-    m_events[i] = {e.partner, e.partner_count};
+    m_slot[i].event = {e.partner, e.partner_count};
     m_queue.update(i, e.time);
   }
   void predict_all();
@@ -162,12 +162,18 @@ class LsEngine {
 
   LsState m_s;
   LsControl m_c;
-  std::vector<Pending> m_events;
-  std::vector<std::uint32_t> m_count;
+  // What the event loop reads of a sphere before its first prediction, in one place: the
+  // pending event, its collision count and its list block. At 10^5 spheres each array of
+  // its own was one more cache miss in the chain from the queue's top to the prediction.
+  struct alignas(32) Slot {
+    Pending event;
+    std::uint32_t collisions;  // since the start; a prediction with an older count is stale
+    Block block;
+  };
+  std::vector<Slot> m_slot;
   EventQueue m_queue;
   std::vector<Wall> m_walls;
 
-  std::vector<Block> m_blocks;
   // Rows start on a cache line (block capacities are multiples of 16 indices), so a list of
   // up to 16 neighbours is one line.
   std::vector<std::uint32_t, CacheAlignedAllocator<std::uint32_t>> m_pool;
