@@ -10,6 +10,8 @@
 // (2·10^8 collisions, minutes of CPU) stop at a reduced pressure of `capped_pressure` and
 // say so in the table ("p cap"): collisions/s is then measured over the fluid-to-glass part
 // of the run, where the neighbourhood renewals are relatively more frequent than at jamming.
+// An N = 10^3 case stopped at the same pressure is run beside it, and the last line gives
+// the like-for-like ratio of the two (the O(log N) target).
 //
 // Wall and CPU seconds are both shown: the machine is shared, so CPU seconds are the
 // steadier figure; collisions/s is given for both. The last columns say where the time
@@ -19,6 +21,7 @@
 #include <ctime>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <variant>
@@ -81,6 +84,12 @@ int bench_ls(const BenchOptions& options) {
         cases.push_back({std::string(binary ? "binary 1:3" : "mono") + " N=" + std::to_string(n),
                          periodic_scene(n, binary)});
       }
+      if (!options.quick) {
+        // The like-for-like partner of the capped N = 10^5 case, for the O(log N) ratio.
+        Scene capped = periodic_scene(1000, binary);
+        capped.ls.max_pressure = capped_pressure;
+        cases.push_back({std::string(binary ? "binary 1:3" : "mono") + " N=1000 p cap", capped});
+      }
     }
   }
 
@@ -90,13 +99,14 @@ int bench_ls(const BenchOptions& options) {
     std::cout << "; N >= " << capped_from << " stop at p = " << capped_pressure << " (bounded time)";
   }
   std::cout << "\n";
-  std::cout << std::left << std::setw(20) << "case" << std::right << std::setw(11) << "collisions"
+  std::cout << std::left << std::setw(24) << "case" << std::right << std::setw(11) << "collisions"
             << std::setw(9) << "wall s" << std::setw(9) << "cpu s" << std::setw(11) << "coll/s cpu"
             << std::setw(12) << "coll/s wall" << std::setw(8) << "phi" << std::setw(10) << "p"
             << std::setw(8) << "stop" << std::setw(8) << "ev/col" << std::setw(8) << "ren/col"
             << std::setw(8) << "stl/col" << std::setw(7) << "nbrs" << std::setw(9) << "grid/Mc" << "\n";
   nlohmann::json out = nlohmann::json::array();
   SilentProgress progress;
+  std::map<std::string, double> rate_of;  // collisions per CPU second by case name
   for (const Case& c : cases) {
     const auto wall0 = std::chrono::steady_clock::now();
     const std::clock_t cpu0 = std::clock();
@@ -112,7 +122,7 @@ int bench_ls(const BenchOptions& options) {
     const std::string stop_short = stopped == "pressure"         ? (c.scene.ls.max_pressure < 1e12 ? "p cap" : "p")
                                    : stopped == "collision_rate" ? "rate"
                                                                  : stopped;
-    std::cout << std::left << std::setw(20) << c.name << std::right << std::setw(11) << std::setprecision(4)
+    std::cout << std::left << std::setw(24) << c.name << std::right << std::setw(11) << std::setprecision(4)
               << collisions << std::fixed << std::setprecision(2) << std::setw(9) << wall << std::setw(9) << cpu
               << std::defaultfloat << std::setprecision(3) << std::setw(11) << collisions / cpu << std::setw(12)
               << collisions / wall << std::setprecision(4) << std::setw(8) << run.info.packing_fraction
@@ -121,6 +131,7 @@ int bench_ls(const BenchOptions& options) {
               << std::setw(8) << renewals / collisions << std::setw(8) << stale / collisions
               << std::setprecision(1) << std::setw(7) << figure(run.info, "mean_neighbours") << std::setw(9)
               << 1e6 * figure(run.info, "grid_rebuilds") / collisions << std::defaultfloat << "\n";
+    rate_of[c.name] = collisions / cpu;
     out.push_back({{"case", c.name},
                    {"particles", run.packing.size()},
                    {"collisions", collisions},
@@ -140,6 +151,17 @@ int bench_ls(const BenchOptions& options) {
                    {"mean_neighbours", figure(run.info, "mean_neighbours")}});
   }
   std::cout << "targets: >= 2.6e6 collisions/s mono, >= 1.3e6/s binary (one core); N=1e5 within 2x of N=1e3\n";
+  if (options.scenes.empty() && !options.quick) {
+    // Both to p = 10^3 (the N = 10^5 cases cannot go further in bounded time): the same
+    // part of the compression, so the ratio shows the cost of size alone.
+    std::cout << "N=1e3 over N=1e5 collisions/s, both stopped at p = " << capped_pressure << ":";
+    for (const char* mix : {"mono", "binary 1:3"}) {
+      const double small = rate_of[std::string(mix) + " N=1000 p cap"];
+      const double large = rate_of[std::string(mix) + " N=100000"];
+      std::cout << " " << mix << " " << std::setprecision(3) << (large > 0.0 ? small / large : 0.0);
+    }
+    std::cout << " (target <= 2)\n";
+  }
   if (!options.out.empty()) write_file_atomic(options.out, out.dump(2) + "\n");
   return 0;
 }

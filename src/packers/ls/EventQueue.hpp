@@ -5,8 +5,9 @@
 // The event calendar of the ls packer: one pending event per particle (Donev, Torquato &
 // Stillinger 2005, J. Comput. Phys. 202:737, doi:10.1016/j.jcp.2004.08.014, §4), kept in a
 // tournament tree (a complete binary tree whose leaves are the particles and whose every
-// inner node holds the earlier of its two children, as in DynamO's CBT scheduler and
-// Rapaport's event calendar: Rapaport 1980, J. Comput. Phys. 34:184). The next event is the
+// inner node holds the earlier of its two children, as in DynamO's complete-binary-tree
+// sorter; on event calendars for molecular dynamics see Rapaport 1980, J. Comput. Phys.
+// 34:184). The next event is the
 // root, O(1); changing a particle's event replays the matches on its leaf's path to the
 // root, O(log N).
 //

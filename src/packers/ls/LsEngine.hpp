@@ -5,7 +5,7 @@
 // The event loop of the Lubachevsky–Stillinger compression (Lubachevsky & Stillinger 1990,
 // J. Stat. Phys. 60:561, doi:10.1007/BF01025983), organised as in Donev, Torquato &
 // Stillinger 2005 (J. Comput. Phys. 202:737, doi:10.1016/j.jcp.2004.08.014, and 202:765,
-// doi:10.1016/j.jcp.2004.08.025): one pending event per sphere in a heap, near-neighbour
+// doi:10.1016/j.jcp.2004.08.025): one pending event per sphere in a queue, near-neighbour
 // lists from bounding neighbourhoods (a sphere leaving its neighbourhood is an event that
 // renews its list), delayed position updates. Jamming criteria as in Skoge et al. 2006
 // (Phys. Rev. E 74:041127, doi:10.1103/PhysRevE.74.041127).
