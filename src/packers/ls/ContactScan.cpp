@@ -9,11 +9,12 @@
 // neighbours as eight vectors with 16 shuffles and no memory round trip. The root then runs
 // on those vectors with every case a lane mask (the sign of b is a coin toss in a fluid, a
 // branch on it mispredicts half the time), and the earliest time and its index are kept per
-// lane, reduced once at the end.
+// lane, reduced once at the end, also without branches (a scalar loop over the four lanes
+// cost 15 % of the whole event loop in mispredictions).
 //
 // Same bits as pair_collision_time: every lane does that function's operations in its
-// order, no FMA (GCC contracts only with -ffp-contract=fast and an FMA target; the AVX2
-// clone has no FMA), square roots correctly rounded in both clones, no reassociation.
+// order, no FMA (fp-contract=off on both entries, and neither target has FMA), square roots
+// correctly rounded in both, no reassociation.
 #include "packers/ls/ContactScan.hpp"
 
 #include <cmath>
