@@ -45,6 +45,8 @@ struct Case {
 constexpr double capped_pressure = 1.0e3;
 constexpr std::size_t capped_from = 100000;
 
+const char* mixture_name(bool binary) { return binary ? "binary 1:3" : "mono"; }
+
 Scene periodic_scene(std::size_t count, bool binary) {
   Scene s;
   s.name = binary ? "ls-bench-binary-1to3" : "ls-bench-mono";
@@ -81,14 +83,14 @@ int bench_ls(const BenchOptions& options) {
         options.quick ? std::vector<std::size_t>{1000} : std::vector<std::size_t>{1000, 10000, 100000};
     for (bool binary : {false, true}) {
       for (std::size_t n : sizes) {
-        cases.push_back({std::string(binary ? "binary 1:3" : "mono") + " N=" + std::to_string(n),
+        cases.push_back({std::string(mixture_name(binary)) + " N=" + std::to_string(n),
                          periodic_scene(n, binary)});
       }
       if (!options.quick) {
         // The like-for-like partner of the capped N = 10^5 case, for the O(log N) ratio.
         Scene capped = periodic_scene(1000, binary);
         capped.ls.max_pressure = capped_pressure;
-        cases.push_back({std::string(binary ? "binary 1:3" : "mono") + " N=1000 p cap", capped});
+        cases.push_back({std::string(mixture_name(binary)) + " N=1000 p cap", capped});
       }
     }
   }
@@ -155,7 +157,7 @@ int bench_ls(const BenchOptions& options) {
     // Both to p = 10^3 (the N = 10^5 cases cannot go further in bounded time): the same
     // part of the compression, so the ratio shows the cost of size alone.
     std::cout << "N=1e3 over N=1e5 collisions/s, both stopped at p = " << capped_pressure << ":";
-    for (const char* mix : {"mono", "binary 1:3"}) {
+    for (const char* mix : {mixture_name(false), mixture_name(true)}) {
       const double small = rate_of[std::string(mix) + " N=1000 p cap"];
       const double large = rate_of[std::string(mix) + " N=100000"];
       std::cout << " " << mix << " " << std::setprecision(3) << (large > 0.0 ? small / large : 0.0);

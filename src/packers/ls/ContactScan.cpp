@@ -59,64 +59,62 @@ static_assert(sizeof(LsParticle) == 64, "the scan loads a sphere as two 32-byte 
 [[gnu::always_inline]] inline ScanResult scan(const LsParticle* particles, const std::uint32_t* row,
                                               std::uint32_t count, const ScanSubject& subject,
                                               const ScanFrame& frame) {
-  using V = V4;
-  using M = M4;
   constexpr int width = 4;
   constexpr double magic = 6755399441055744.0;  // 1.5·2^52: adding and subtracting rounds to an integer
   const double infinity = std::numeric_limits<double>::infinity();
-  const V zero = V{} * 0.0;
-  const V none = zero + infinity;
+  const V4 zero{};
+  const V4 none = zero + infinity;
   const double now = frame.now;
   const double s_now = frame.scale;
   const double gamma = frame.growth_rate;
   const double lx = frame.length[0], ly = frame.length[1], lz = frame.length[2];
   const double ix = frame.inverse_length[0], iy = frame.inverse_length[1], iz = frame.inverse_length[2];
 
-  V best = none;
-  M lane{};
+  V4 best = none;
+  M4 lane{};
   for (int l = 0; l < width; ++l) lane[l] = l;
-  const M end = M{} + static_cast<std::int64_t>(count);
-  M best_index = end;
+  const M4 end = M4{} + static_cast<std::int64_t>(count);
+  M4 best_index = end;
   for (std::uint32_t k = 0; k < count; k += width, lane += width) {
     const LsParticle* p[width];
     for (int l = 0; l < width; ++l) p[l] = particles + row[k + static_cast<std::uint32_t>(l)];
-    V f[8];
+    V4 f[8];
     load_fields(p, f);
-    const V qx = f[0], qy = f[1], qz = f[2], qt = f[3], qu = f[4], qw = f[5], qe = f[6], qa = f[7];
+    const V4 qx = f[0], qy = f[1], qz = f[2], qt = f[3], qu = f[4], qw = f[5], qe = f[6], qa = f[7];
 
     // The neighbour at the present, relative to the subject, its minimum image (a
     // non-periodic axis has inverse length 0, so nearest_integer(0) = 0 leaves it alone).
-    const V dt = now - qt;
-    V x = (qx + qu * dt) - subject.x;
-    V y = (qy + qw * dt) - subject.y;
-    V z = (qz + qe * dt) - subject.z;
+    const V4 dt = now - qt;
+    V4 x = (qx + qu * dt) - subject.x;
+    V4 y = (qy + qw * dt) - subject.y;
+    V4 z = (qz + qe * dt) - subject.z;
     x = x - lx * (((x * ix) + magic) - magic);
     y = y - ly * (((y * iy) + magic) - magic);
     z = z - lz * (((z * iz) + magic) - magic);
-    const V u = qu - subject.u;
-    const V w = qw - subject.w;
-    const V e = qe - subject.e;
-    const V half_sum = 0.5 * (subject.a + qa);
+    const V4 u = qu - subject.u;
+    const V4 w = qw - subject.w;
+    const V4 e = qe - subject.e;
+    const V4 half_sum = 0.5 * (subject.a + qa);
 
     // pair_collision_time, lane by lane.
-    const V sigma0 = half_sum * s_now;
-    const V g = half_sum * gamma;
-    const V b = (x * u + y * w + z * e) - sigma0 * g;
-    const V a = (u * u + w * w + e * e) - g * g;
-    const V c = (x * x + y * y + z * z) - sigma0 * sigma0;
-    const V disc = b * b - a * c;
-    const V positive = disc < 0.0 ? zero : disc;  // std::max(disc, 0.0)
-    V root;
+    const V4 sigma0 = half_sum * s_now;
+    const V4 g = half_sum * gamma;
+    const V4 b = (x * u + y * w + z * e) - sigma0 * g;
+    const V4 a = (u * u + w * w + e * e) - g * g;
+    const V4 c = (x * x + y * y + z * z) - sigma0 * sigma0;
+    const V4 disc = b * b - a * c;
+    const V4 positive = disc < 0.0 ? zero : disc;  // std::max(disc, 0.0)
+    V4 root;
     for (int l = 0; l < width; ++l) root[l] = std::sqrt(positive[l]);
-    const M closing = b < 0.0;
-    const V q = closing ? root - b : -(b + root);
-    const V t = (closing ? c : q) / (closing ? q : a);
-    const M hit = ((closing & ((disc >= 0.0) | (c <= 0.0))) | (~closing & (a < 0.0))) & (lane < end);
-    const V t0 = t < 0.0 ? zero : t;  // std::max(t, 0.0)
-    const V when = (~closing & (disc < 0.0)) ? zero : t0;
-    const V time = hit ? now + when : none;
+    const M4 closing = b < 0.0;
+    const V4 q = closing ? root - b : -(b + root);
+    const V4 t = (closing ? c : q) / (closing ? q : a);
+    const M4 hit = ((closing & ((disc >= 0.0) | (c <= 0.0))) | (~closing & (a < 0.0))) & (lane < end);
+    const V4 t0 = t < 0.0 ? zero : t;  // std::max(t, 0.0)
+    const V4 when = (~closing & (disc < 0.0)) ? zero : t0;
+    const V4 time = hit ? now + when : none;
 
-    const M earlier = time < best;
+    const M4 earlier = time < best;
     best = earlier ? time : best;
     best_index = earlier ? lane : best_index;
   }
@@ -124,16 +122,16 @@ static_assert(sizeof(LsParticle) == 64, "the scan loads a sphere as two 32-byte 
   // The earliest lane, then the smallest index among the lanes holding it, by swapping
   // pairs and halves (no branch: which lane wins is a coin toss). A lane never holds an
   // index past count unless its time is +∞.
-  const auto lane_min = [](V v) {
-    V m = v < __builtin_shuffle(v, M{1, 0, 3, 2}) ? v : __builtin_shuffle(v, M{1, 0, 3, 2});
-    const V halves = __builtin_shuffle(m, M{2, 3, 0, 1});
+  const auto lane_min = [](V4 v) {
+    V4 m = v < __builtin_shuffle(v, M4{1, 0, 3, 2}) ? v : __builtin_shuffle(v, M4{1, 0, 3, 2});
+    const V4 halves = __builtin_shuffle(m, M4{2, 3, 0, 1});
     return m < halves ? m : halves;
   };
-  const V earliest = lane_min(best);
-  M index = best == earliest ? best_index : end;
-  const M index_pairs = __builtin_shuffle(index, M{1, 0, 3, 2});
+  const V4 earliest = lane_min(best);
+  M4 index = best == earliest ? best_index : end;
+  const M4 index_pairs = __builtin_shuffle(index, M4{1, 0, 3, 2});
   index = index < index_pairs ? index : index_pairs;
-  const M index_halves = __builtin_shuffle(index, M{2, 3, 0, 1});
+  const M4 index_halves = __builtin_shuffle(index, M4{2, 3, 0, 1});
   index = index < index_halves ? index : index_halves;
   if (!(earliest[0] < infinity)) return {infinity, count};
   return {earliest[0], static_cast<std::uint32_t>(index[0])};

@@ -376,20 +376,20 @@ LsEngine::Event LsEngine::predict(std::uint32_t i) const {
     tau_wall[w] = tau;
   }
 
-  Event best{no_collision, no_partner, 0};
+  Event best{no_collision, {no_partner, 0}};
   const Block b = m_slot[i].block;
   const std::uint32_t* row = m_pool.data() + b.offset;
   const ScanSubject subject{xi.x(), xi.y(), xi.z(), vi.x(), vi.y(), vi.z(), ai};
   const ScanFrame frame{now, s_now, gamma, {m_length.x(), m_length.y(), m_length.z()},
                         {m_image_inverse.x(), m_image_inverse.y(), m_image_inverse.z()}};
-  const ScanResult first = earliest_contact(m_s.particles.data(), row, b.count, subject, frame, m_c.scan_isa);
-  if (first.index < b.count) best = {first.time, static_cast<std::int32_t>(row[first.index]), m_slot[row[first.index]].collisions};
+  const ScanResult first = earliest_contact(m_s.particles.data(), row, b.count, subject, frame, m_scan_isa);
+  if (first.index < b.count) best = {first.time, {static_cast<std::int32_t>(row[first.index]), m_slot[row[first.index]].collisions}};
 
   const double t_exit = now + tau_exit;
-  if (t_exit < best.time) best = {t_exit, exit_event, 0};
+  if (t_exit < best.time) best = {t_exit, {exit_event, 0}};
   for (std::size_t w = 0; w < m_walls.size(); ++w) {
     const double t = now + tau_wall[w];
-    if (t < best.time) best = {t, first_wall - static_cast<std::int32_t>(w), 0};
+    if (t < best.time) best = {t, {first_wall - static_cast<std::int32_t>(w), 0}};
   }
   return best;
 }
@@ -408,7 +408,7 @@ void LsEngine::predict_all() {
   std::vector<double> times(n);
   for (std::uint32_t i = 0; i < n; ++i) {
     const Event e = predict(i);
-    m_slot[i].event = {e.partner, e.partner_count};
+    m_slot[i].event = e.pending;
     times[i] = e.time;
   }
   m_queue.assign(times);

@@ -43,8 +43,6 @@ struct LsControl {
   /// growing surfaces, √(kT/m). Guards grazing collisions against round-off (see
   /// LsEngine.cpp); it changes one collision in ~10⁶ by ~10⁻⁶ kT.
   double min_opening_speed = 1.0e-6;
-  /// The contact scan's instruction set (every one gives the same bits; tests compare them).
-  ScanIsa scan_isa = best_scan_isa();
 };
 
 /// Why `LsEngine::run` returned.
@@ -85,16 +83,15 @@ class LsEngine {
   bool neighbour_lists_consistent() const;
 
  private:
-  struct Event {
-    double time;
+  // What a sphere's Slot keeps of its next event; the time is in the queue. Eight bytes, so
+  // that at 10^5 spheres the slots stay in cache (the first read of every event).
+  struct Pending {
     std::int32_t partner;         // ≥ 0: sphere; otherwise exit_event or a wall code
     std::uint32_t partner_count;  // the partner's collision count when predicted
   };
-  // What a sphere's Slot keeps of an Event: its time is in the queue. Eight bytes, so that at
-  // 10^5 spheres the array stays in cache (the first read of every event).
-  struct Pending {
-    std::int32_t partner;
-    std::uint32_t partner_count;
+  struct Event {
+    double time;
+    Pending pending;
   };
   static constexpr std::size_t max_walls = 8;  // a cylinder and its two lids, or a box's six
   struct Wall {
@@ -135,7 +132,7 @@ class LsEngine {
   Event predict(std::uint32_t i) const;
   void schedule(std::uint32_t i) {
     const Event e = predict(i);
-    m_slot[i].event = {e.partner, e.partner_count};
+    m_slot[i].event = e.pending;
     m_queue.update(i, e.time);
   }
   void predict_all();
@@ -143,7 +140,6 @@ class LsEngine {
   /// Spheres whose records exceed this (a typical L2 cache) are prefetched before each
   /// prediction; below it they are in cache anyway and the prefetches only cost.
   static constexpr std::size_t prefetch_above_bytes = std::size_t{1} << 20;
-  bool m_prefetch = false;
   void check_start() const;
   void collide(std::uint32_t i, std::uint32_t j);
   void hit_wall(std::uint32_t i, std::size_t wall);
@@ -171,6 +167,8 @@ class LsEngine {
     Block block;
   };
   std::vector<Slot> m_slot;
+  bool m_prefetch = false;                   // see prefetch_above_bytes
+  const ScanIsa m_scan_isa = best_scan_isa();  // every instruction set gives the same bits
   EventQueue m_queue;
   std::vector<Wall> m_walls;
 

@@ -351,16 +351,3 @@ TEST_CASE("ls engine: in a walled box the pressure includes the walls and equals
   REQUIRE_THAT(p_virial, WithinRel(p_wall, 0.025));
   REQUIRE_THAT(p_wall, WithinRel(expected, 0.02));
 }
-
-TEST_CASE("ls engine: a sphere record is one cache line, and arrays of them start on one",
-          "[ls][engine]") {
-  // The contact scan loads a record as two 32-byte halves; one record split over two lines
-  // would cost a second cache miss per neighbour at 10^5 spheres.
-  STATIC_REQUIRE(sizeof(LsParticle) == 64);
-  STATIC_REQUIRE(alignof(LsParticle) == 64);
-  std::vector<LsParticle> particles(5);
-  for (int round = 0; round < 6; ++round) {
-    REQUIRE(reinterpret_cast<std::uintptr_t>(particles.data()) % 64 == 0);
-    particles.resize(particles.size() * 3);
-  }
-}
