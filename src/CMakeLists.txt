@@ -39,8 +39,9 @@ target_link_libraries(beadpack_dem PUBLIC beadpack_core beadpack_geometry beadpa
   beadpack_neighbors OpenMP::OpenMP_CXX)
 # The AVX2 pair kernel passes 32-byte vectors only between functions inlined into it
 # (packers/dem/Lanes.hpp); GCC's note that such vectors change the ABI without AVX is about
-# calls across files, which never happen here.
-target_compile_options(beadpack_dem PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
+# calls across files, which never happen here. PUBLIC: the lane templates are instantiated
+# in the tests that include the headers too.
+target_compile_options(beadpack_dem PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
 
 beadpack_module(beadpack_deposition packers/deposition)
 target_link_libraries(beadpack_deposition PUBLIC beadpack_core beadpack_geometry beadpack_scene

@@ -51,11 +51,6 @@
 
 namespace beadpack::dem {
 
-// The laws' templates take and return 32-byte vectors only when inlined into an AVX2 kernel
-// (see Lanes.hpp), so GCC's note that their ABI differs without AVX never applies.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 /// Contact state shared by the laws: overlap and the effective mass and radius of the pair.
 struct ContactGeometry {
   double overlap;        ///< δ > 0, m
@@ -239,8 +234,6 @@ struct RollingModelA {
                         [&]() BEADPACK_LANE_LAMBDA -> T { return -inv_spin_step; });
   }
 };
-
-#pragma GCC diagnostic pop
 
 /// η of HertzNormal that makes a binary collision return restitution `e` ∈ (0, 1]: the root of
 /// e(η) = e, where e(η) comes from the dimensionless impact x'' = −x^{3/2} − η x^{1/4} x',

@@ -15,6 +15,7 @@
 
 #include <omp.h>
 
+#include "core/Cpu.hpp"
 #include "packers/dem/ContactLaws.hpp"
 #include "packers/dem/Lanes.hpp"
 #include "packers/dem/Walls.hpp"
@@ -42,18 +43,6 @@ Walls make_walls(const Container& c) {
 }
 
 }  // namespace
-
-namespace {
-bool cpu_has_avx2() {
-  static const bool has = __builtin_cpu_supports("avx2");
-  return has;
-}
-}  // namespace
-
-// The lane code passes 32-byte vectors only between functions inlined into one AVX2 kernel
-// (Lanes.hpp), so GCC's note that their ABI differs without AVX never applies.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
 
 template <class Normal, bool Tangential, bool Rolling, class Walls, bool Periodic>
 struct Kernel {
@@ -405,8 +394,6 @@ struct Kernel {
     }
   }
 };
-
-#pragma GCC diagnostic pop
 
 namespace {
 

@@ -31,16 +31,14 @@
 #endif
 
 // Lane code is always inlined into the kernel that uses it; the four-lane kind only into
-// functions compiled for AVX2, so its 32-byte vectors never cross a call (hence no -Wpsabi).
+// functions compiled for AVX2, so its 32-byte vectors never cross a call: GCC's -Wpsabi note
+// never applies, and src/CMakeLists.txt turns it off for beadpack_dem and its users.
 // Lambdas handed to lanes::choose, scaled_where and load carry BEADPACK_LANE_LAMBDA for the
 // same reason.
 #define BEADPACK_LANE_INLINE [[gnu::always_inline]] inline
 #define BEADPACK_LANE_LAMBDA __attribute__((always_inline))
 
 namespace beadpack::dem::lanes {
-
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"  // see BEADPACK_LANE_INLINE
 
 template <class D>
 struct V {
@@ -181,7 +179,5 @@ BEADPACK_LANE_INLINE void store3(const Vec3Of<typename L::D>& v, F&& f) {
     for (int l = 0; l < L::width; ++l) f(l) = Vec3(v.x[l], v.y[l], v.z[l]);
   }
 }
-
-#pragma GCC diagnostic pop
 
 }  // namespace beadpack::dem::lanes

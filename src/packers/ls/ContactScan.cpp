@@ -22,6 +22,8 @@
 #include <cstring>
 #include <limits>
 
+#include "core/Cpu.hpp"
+
 namespace beadpack {
 
 namespace {
@@ -156,7 +158,7 @@ bool scan_isa_available(ScanIsa isa) {
     case ScanIsa::Baseline:
       return true;
     case ScanIsa::Avx2:
-      return __builtin_cpu_supports("avx2");
+      return cpu_has_avx2();
   }
   return false;
 }

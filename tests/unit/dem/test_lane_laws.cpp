@@ -13,6 +13,7 @@
 #include <numbers>
 #include <vector>
 
+#include "core/Cpu.hpp"
 #include "core/Rng.hpp"
 #include "packers/dem/ContactLaws.hpp"
 #include "packers/dem/DemModel.hpp"
@@ -20,11 +21,6 @@
 
 using namespace beadpack;
 using namespace beadpack::dem;
-
-// The lane code passes 32-byte vectors only within functions inlined into the AVX2 one below
-// (Lanes.hpp), so GCC's note that their ABI differs without AVX never applies. For the whole
-// file: GCC reports it where the templates are instantiated, at the end of the file.
-#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace {
 
@@ -174,7 +170,7 @@ void check_lanes(const N& normal, const Laws& laws) {
     INFO("contact " << k << ", two lanes");
     REQUIRE(same_bits(two[k], one[k]));
   }
-  if (__builtin_cpu_supports("avx2")) {
+  if (cpu_has_avx2()) {
     std::vector<Output> four(in.size());
     for (std::size_t k = 0; k + 4 <= in.size(); k += 4) avx2_lanes(normal, laws, &in[k], &four[k]);
     for (std::size_t k = 0; k < in.size(); ++k) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "../../unit/dem/DemFixtures.hpp"
+#include "core/Cpu.hpp"
 #include "core/Rng.hpp"
 #include "packers/dem/Dem.hpp"
 #include "packers/dem/DemModel.hpp"
@@ -104,7 +105,7 @@ TEST_CASE("contacts two and four at a time (SSE2, AVX2 lanes) give the bits of t
   // Every lane does the scalar kernel's IEEE operations in its order, so the trajectories
   // agree exactly, sliding and rolling caps included (a lane's select must pick the branch
   // the scalar code takes), on one thread and on two. On a CPU without AVX2, 4 lanes run as 2.
-  if (!__builtin_cpu_supports("avx2")) WARN("no AVX2 here: pair_lanes = 4 runs the two-lane kernel");
+  if (!cpu_has_avx2()) WARN("no AVX2 here: pair_lanes = 4 runs the two-lane kernel");
   for (bool threaded : {false, true}) {
     omp_set_num_threads(threaded ? 2 : 1);
     for (bool periodic : {false, true}) {
