@@ -90,7 +90,8 @@ LsEngine::LsEngine(LsState state, const LsControl& control) : m_s(std::move(stat
       m_s.neighbourhoods[i] = {p.x, neighbourhood_radius(p.a, s_now)};
     }
   }
-  m_slot.assign(n, {{no_partner, 0}, 0, {0, 0, 0}});
+  m_slot.assign(n, Slot{{no_partner, 0}, 0, 0, 0, {}, {}});
+  m_collisions.assign(n, 0);
   m_mark.assign(n, 0);
   m_queue = EventQueue(n);
   m_prefetch = n * sizeof(LsParticle) > prefetch_above_bytes;
@@ -113,9 +114,9 @@ void LsEngine::check_start() const {
   for (std::uint32_t i = 0; i < m_s.particles.size(); ++i) {
     const LsParticle& p = m_s.particles[i];
     const Vec3 xi = p.x + p.v * (m_s.time - p.t);
-    const Block& b = m_slot[i].block;
-    for (std::uint32_t k = 0; k < b.count; ++k) {
-      const std::uint32_t j = m_pool[b.offset + k];
+    const Slot& slot = m_slot[i];
+    for (std::uint32_t k = 0; k < slot.count; ++k) {
+      const std::uint32_t j = row(slot)[k];
       const LsParticle& q = m_s.particles[j];
       Vec3 r = q.x + q.v * (m_s.time - q.t) - xi;
       min_image(r);
@@ -174,37 +175,64 @@ void LsEngine::build_lists() {
   const NeighborList list = build_neighbor_list(domain, centre, radius, 0.0, NeighborList::Kind::Full);
   m_slot.resize(n);
   m_pool.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto row = list.of(i);
-    const auto count = static_cast<std::uint32_t>(row.size());
-    const std::uint32_t capacity = block_capacity(count);
-    m_slot[i].block = {static_cast<std::uint32_t>(m_pool.size()), count, capacity};
-    m_pool.insert(m_pool.end(), row.begin(), row.end());
-    m_pool.resize(m_pool.size() + (capacity - count), 0);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const auto neighbours = list.of(i);
+    set_row(i, neighbours.data(), static_cast<std::uint32_t>(neighbours.size()));
   }
+}
+
+// The row goes into the slot when it fits; otherwise into a pool block (reusing the
+// sphere's block when it is large enough, else a new one at the pool's end). Entries past
+// the count are left as they are: they only ever hold sphere indices (or the zeros they
+// started as), which is all the four-at-a-time scan needs of them.
+void LsEngine::set_row(std::uint32_t i, const std::uint32_t* neighbours, std::uint32_t count) {
+  Slot& s = m_slot[i];
+  if (count <= slot_row_capacity) {
+    s.capacity = 0;
+    std::copy_n(neighbours, count, s.inline_row);
+  } else {
+    if (s.capacity < count) {
+      s.capacity = block_capacity(count);
+      s.offset = static_cast<std::uint32_t>(m_pool.size());
+      m_pool.resize(m_pool.size() + s.capacity, 0);
+    }
+    std::copy_n(neighbours, count, m_pool.begin() + s.offset);
+  }
+  s.count = count;
 }
 
 void LsEngine::add_neighbour(std::uint32_t owner, std::uint32_t j) {
-  Block& b = m_slot[owner].block;
-  if (b.count == b.capacity) {
+  Slot& s = m_slot[owner];
+  if (s.capacity == 0) {
+    if (s.count < slot_row_capacity) {
+      s.inline_row[s.count++] = j;
+      return;
+    }
+    // The slot is full: the row moves to a pool block with twice the room.
+    const auto offset = static_cast<std::uint32_t>(m_pool.size());
+    m_pool.resize(m_pool.size() + 2 * slot_row_capacity, 0);
+    std::copy_n(s.inline_row, s.count, m_pool.begin() + offset);
+    s.offset = offset;
+    s.capacity = 2 * slot_row_capacity;
+  } else if (s.count == s.capacity) {
     // Move the block to the end of the pool with twice the room; the hole is reclaimed by
     // compact_pool at the next rescaling.
     const auto offset = static_cast<std::uint32_t>(m_pool.size());
-    m_pool.resize(m_pool.size() + 2 * static_cast<std::size_t>(b.capacity));
-    std::copy_n(m_pool.begin() + b.offset, b.count, m_pool.begin() + offset);
-    b.offset = offset;
-    b.capacity *= 2;
+    m_pool.resize(m_pool.size() + 2 * static_cast<std::size_t>(s.capacity), 0);
+    std::copy_n(m_pool.begin() + s.offset, s.count, m_pool.begin() + offset);
+    s.offset = offset;
+    s.capacity *= 2;
   }
-  m_pool[b.offset + b.count++] = j;
+  m_pool[s.offset + s.count++] = j;
 }
 
 void LsEngine::remove_neighbour(std::uint32_t owner, std::uint32_t j) {
-  Block& b = m_slot[owner].block;
-  std::uint32_t* row = m_pool.data() + b.offset;
-  for (std::uint32_t k = 0; k < b.count; ++k) {
-    if (row[k] == j) {
-      row[k] = row[b.count - 1];
-      --b.count;
+  Slot& s = m_slot[owner];
+  std::uint32_t* neighbours = row(s);
+  for (std::uint32_t k = 0; k < s.count; ++k) {
+    if (neighbours[k] == j) {
+      neighbours[k] = neighbours[s.count - 1];
+      --s.count;
       return;
     }
   }
@@ -212,19 +240,19 @@ void LsEngine::remove_neighbour(std::uint32_t owner, std::uint32_t j) {
 
 void LsEngine::compact_pool() {
   std::size_t needed = 0;
-  for (const Slot& slot : m_slot) needed += block_capacity(slot.block.count);
+  for (const Slot& slot : m_slot) {
+    if (slot.capacity > 0) needed += block_capacity(slot.count);
+  }
   if (m_pool.size() < 3 * needed) return;
   decltype(m_pool) pool;
-  pool.reserve(needed);
-  for (Slot& slot : m_slot) {
-    Block& b = slot.block;
-    const std::uint32_t capacity = block_capacity(b.count);
-    const auto offset = static_cast<std::uint32_t>(pool.size());
-    pool.insert(pool.end(), m_pool.begin() + b.offset, m_pool.begin() + b.offset + b.count);
-    pool.resize(pool.size() + (capacity - b.count), 0);
-    b = {offset, b.count, capacity};
+  pool.swap(m_pool);
+  m_pool.reserve(needed);
+  for (std::uint32_t i = 0; i < m_slot.size(); ++i) {
+    Slot& slot = m_slot[i];
+    if (slot.capacity == 0) continue;
+    slot.capacity = 0;  // set_row allocates anew
+    set_row(i, pool.data() + slot.offset, slot.count);
   }
-  m_pool.swap(pool);
 }
 
 void LsEngine::rebuild_grid() {
@@ -279,8 +307,9 @@ void LsEngine::renew(std::uint32_t i) {
   const std::uint64_t new_mark = m_epoch + 1;
   m_epoch += 2;
   {
-    const Block& b = m_slot[i].block;
-    for (std::uint32_t k = 0; k < b.count; ++k) m_mark[m_pool[b.offset + k]] = old_mark;
+    const Slot& slot = m_slot[i];
+    const std::uint32_t* neighbours = row(slot);
+    for (std::uint32_t k = 0; k < slot.count; ++k) m_mark[neighbours[k]] = old_mark;
   }
   m_scratch.clear();
   const Vec3 c = hood.centre;
@@ -296,30 +325,35 @@ void LsEngine::renew(std::uint32_t i) {
     m_mark[j] = new_mark;
   });
   {
-    const Block b = m_slot[i].block;
-    for (std::uint32_t k = 0; k < b.count; ++k) {
-      const std::uint32_t j = m_pool[b.offset + k];
+    const Slot& slot = m_slot[i];
+    const std::uint32_t* neighbours = row(slot);
+    for (std::uint32_t k = 0; k < slot.count; ++k) {
+      const std::uint32_t j = neighbours[k];
       if (m_mark[j] == old_mark) remove_neighbour(j, i);
     }
   }
-  Block& b = m_slot[i].block;
-  b.count = 0;
-  for (std::uint32_t j : m_scratch) add_neighbour(i, j);
+  set_row(i, m_scratch.data(), static_cast<std::uint32_t>(m_scratch.size()));
 }
 
 double LsEngine::mean_neighbours() const {
   double total = 0.0;
-  for (const Slot& slot : m_slot) total += slot.block.count;
+  for (const Slot& slot : m_slot) total += slot.count;
   return m_slot.empty() ? 0.0 : total / static_cast<double>(m_slot.size());
+}
+
+std::uint32_t LsEngine::max_neighbours() const {
+  std::uint32_t longest = 0;
+  for (const Slot& slot : m_slot) longest = std::max(longest, slot.count);
+  return longest;
 }
 
 bool LsEngine::neighbour_lists_consistent() const {
   const std::size_t n = m_s.particles.size();
   for (std::uint32_t i = 0; i < n; ++i) {
-    const Block& b = m_slot[i].block;
-    std::vector<std::uint32_t> row(m_pool.begin() + b.offset, m_pool.begin() + b.offset + b.count);
-    std::sort(row.begin(), row.end());
-    if (std::adjacent_find(row.begin(), row.end()) != row.end()) return false;
+    const Slot& slot = m_slot[i];
+    std::vector<std::uint32_t> listed(row(slot), row(slot) + slot.count);
+    std::sort(listed.begin(), listed.end());
+    if (std::adjacent_find(listed.begin(), listed.end()) != listed.end()) return false;
     std::vector<std::uint32_t> expected;
     for (std::uint32_t j = 0; j < n; ++j) {
       if (j == i) continue;
@@ -328,7 +362,7 @@ bool LsEngine::neighbour_lists_consistent() const {
       const double reach = m_s.neighbourhoods[i].radius + m_s.neighbourhoods[j].radius;
       if (d.squaredNorm() < reach * reach) expected.push_back(j);
     }
-    if (row != expected) return false;
+    if (listed != expected) return false;
   }
   return true;
 }
@@ -377,13 +411,16 @@ LsEngine::Event LsEngine::predict(std::uint32_t i) const {
   }
 
   Event best{no_collision, {no_partner, 0}};
-  const Block b = m_slot[i].block;
-  const std::uint32_t* row = m_pool.data() + b.offset;
+  const Slot& slot = m_slot[i];
+  const std::uint32_t* neighbours = row(slot);
   const ScanSubject subject{xi.x(), xi.y(), xi.z(), vi.x(), vi.y(), vi.z(), ai};
   const ScanFrame frame{now, s_now, gamma, {m_length.x(), m_length.y(), m_length.z()},
                         {m_image_inverse.x(), m_image_inverse.y(), m_image_inverse.z()}};
-  const ScanResult first = earliest_contact(m_s.particles.data(), row, b.count, subject, frame, m_scan_isa);
-  if (first.index < b.count) best = {first.time, {static_cast<std::int32_t>(row[first.index]), m_slot[row[first.index]].collisions}};
+  const ScanResult first = earliest_contact(m_s.particles.data(), neighbours, slot.count, subject, frame, m_scan_isa);
+  if (first.index < slot.count) {
+    const std::uint32_t j = neighbours[first.index];
+    best = {first.time, {static_cast<std::int32_t>(j), m_collisions[j]}};
+  }
 
   const double t_exit = now + tau_exit;
   if (t_exit < best.time) best = {t_exit, {exit_event, 0}};
@@ -398,9 +435,9 @@ LsEngine::Event LsEngine::predict(std::uint32_t i) const {
 // reach the later ones only after the earlier ones retire, so their cache misses would come
 // one group after another instead of together.
 void LsEngine::prefetch_neighbours(std::uint32_t i) const {
-  const Block& b = m_slot[i].block;
-  const std::uint32_t* row = m_pool.data() + b.offset;
-  for (std::uint32_t k = 0; k < b.count; ++k) __builtin_prefetch(m_s.particles.data() + row[k]);
+  const Slot& slot = m_slot[i];
+  const std::uint32_t* neighbours = row(slot);
+  for (std::uint32_t k = 0; k < slot.count; ++k) __builtin_prefetch(m_s.particles.data() + neighbours[k]);
 }
 
 void LsEngine::predict_all() {
@@ -451,8 +488,8 @@ void LsEngine::collide(std::uint32_t i, std::uint32_t j) {
   q.v += (0.5 * delta) * n;
   m_kinetic += 0.5 * delta * vn + 0.25 * delta * delta;
   m_s.window_virial += sigma * 0.5 * delta;
-  ++m_slot[i].collisions;
-  ++m_slot[j].collisions;
+  ++m_collisions[i];
+  ++m_collisions[j];
 }
 
 void LsEngine::hit_wall(std::uint32_t i, std::size_t w) {
@@ -490,7 +527,7 @@ void LsEngine::hit_wall(std::uint32_t i, std::size_t w) {
   const double impulse = w_in - w_out;
   m_s.window_virial += ri * impulse;
   m_s.wall_impulse += impulse;
-  ++m_slot[i].collisions;
+  ++m_collisions[i];
 }
 
 std::optional<LsStop> LsEngine::close_window() {
@@ -525,7 +562,7 @@ LsStop LsEngine::run(std::int64_t max_events) {
     m_s.time = time;
     if (e.partner >= 0) {
       const auto j = static_cast<std::uint32_t>(e.partner);
-      if (m_slot[j].collisions != e.partner_count) {
+      if (m_collisions[j] != e.partner_count) {
         // j has collided since: the prediction is void (lazy invalidation).
         ++m_s.stale;
         if (m_prefetch) prefetch_neighbours(i);

@@ -79,6 +79,10 @@ class LsEngine {
   double diameter(std::size_t i) const { return m_s.particles[i].a * m_s.scale_at(m_s.time); }
   /// Mean length of the neighbour lists.
   double mean_neighbours() const;
+  /// Length of the longest neighbour list.
+  std::uint32_t max_neighbours() const;
+  /// Neighbours a sphere's slot holds; a longer list moves to a block of the pool.
+  static constexpr std::uint32_t slot_row_capacity = 24;
   /// Every pair whose neighbourhoods overlap is in both lists, and no other (O(N²), tests).
   bool neighbour_lists_consistent() const;
 
@@ -99,11 +103,6 @@ class LsEngine {
     int axis;        // plane: the axis it is normal to
     double position; // plane: its coordinate; cylinder: its radius
     double outward;  // plane: +1 at the upper side, −1 at the lower
-  };
-  struct Block {
-    std::uint32_t offset;
-    std::uint32_t count;
-    std::uint32_t capacity;
   };
 
   // Minimum image without branches: a pair straddling a periodic face is common in a small
@@ -159,14 +158,29 @@ class LsEngine {
   LsState m_s;
   LsControl m_c;
   // What the event loop reads of a sphere before its first prediction, in one place: the
-  // pending event, its collision count and its list block. At 10^5 spheres each array of
-  // its own was one more cache miss in the chain from the queue's top to the prediction.
-  struct alignas(32) Slot {
+  // pending event and the neighbour list. At 10^5 spheres the chain of cache misses from the
+  // queue's top to the neighbours' records was slot, then list row, then records; with the
+  // row in the slot (two adjacent lines, both requested at once) it is slot, then records.
+  // A list longer than the slot holds lives in a block of the pool instead.
+  struct alignas(64) Slot {
     Pending event;
-    std::uint32_t collisions;  // since the start; a prediction with an older count is stale
-    Block block;
+    std::uint32_t count;     // neighbours
+    std::uint32_t capacity;  // 0: the row is `inline_row`; otherwise the pool block's size
+    std::uint32_t offset;    // the pool block, when capacity > 0
+    std::uint32_t unused[3];
+    std::uint32_t inline_row[slot_row_capacity];
   };
+  const std::uint32_t* row(const Slot& s) const { return s.capacity == 0 ? s.inline_row : m_pool.data() + s.offset; }
+  std::uint32_t* row(Slot& s) { return s.capacity == 0 ? s.inline_row : m_pool.data() + s.offset; }
+  void set_row(std::uint32_t i, const std::uint32_t* neighbours, std::uint32_t count);
+  void prefetch_slot(std::uint32_t i) const {
+    const char* line = reinterpret_cast<const char*>(m_slot.data() + i);
+    __builtin_prefetch(line);
+    __builtin_prefetch(line + 64);
+  }
   std::vector<Slot> m_slot;
+  // Collisions of each sphere since the start; a prediction with an older count is stale.
+  std::vector<std::uint32_t> m_collisions;
   bool m_prefetch = false;                   // see prefetch_above_bytes
   const ScanIsa m_scan_isa = best_scan_isa();  // every instruction set gives the same bits
   EventQueue m_queue;

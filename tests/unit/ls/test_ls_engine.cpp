@@ -181,6 +181,30 @@ TEST_CASE("ls engine: neighbour lists stay complete and symmetric through renewa
   REQUIRE(min_gap_rel(engine) > -tol::hard_overlap_rel);
 }
 
+TEST_CASE("ls engine: lists longer than a slot holds move to the pool and back intact",
+          "[ls][engine]") {
+  // A margin of 1 gives about 64 φ neighbours per sphere, so near φ = 0.37 the lists cross
+  // the slot's capacity back and forth: rows move to pool blocks, grow there, come back into
+  // the slot when a renewal shortens them, and the holes they leave are compacted at the
+  // rescalings. The lists must stay exactly the overlapping neighbourhoods throughout.
+  LsState s = lattice_state(8, 0.37, 17);
+  s.growth_rate = 0.002;
+  LsControl control;
+  control.neighbourhood_margin = 1.0;
+  LsEngine engine(s, control);
+  REQUIRE(engine.neighbour_lists_consistent());
+  std::uint32_t longest = 0;
+  for (int round = 0; round < 8; ++round) {
+    engine.run(20000);
+    longest = std::max(longest, engine.max_neighbours());
+    engine.rescale();  // compacts the pool once holes fill two thirds of it
+    REQUIRE(engine.neighbour_lists_consistent());
+  }
+  REQUIRE(longest > LsEngine::slot_row_capacity);  // the pool was used, or the test tests nothing
+  REQUIRE(engine.state().exits > 1000);
+  REQUIRE(min_gap_rel(engine) > -tol::hard_overlap_rel);
+}
+
 TEST_CASE("ls engine: an overlapping start is refused", "[ls][engine]") {
   LsState s = lattice_state(4, 0.3, 13);
   s.particles[1].x = s.particles[0].x + Vec3(0.5, 0, 0);
