@@ -54,6 +54,19 @@ class EventQueue {
   /// The id with the earliest time.
   std::uint32_t top() const { return id_of(m_tree[1]); }
   double top_time() const { return time_of(m_tree[1]); }
+  /// The id that would be on top if the top's time were +∞ (the earliest of the others):
+  /// the earliest of the siblings on the top's path, which is where every other id lost.
+  /// An id ≥ size() when there is no other.
+  std::uint32_t runner_up() const {
+    std::size_t node = m_leaves + id_of(m_tree[1]);
+    Key best = padding();
+    while (node > 1) {
+      const Key sibling = m_tree[node ^ 1];
+      best = sibling < best ? sibling : best;
+      node >>= 1;
+    }
+    return id_of(best);
+  }
   /// The current time of `id`.
   double time(std::uint32_t id) const { return time_of(m_tree[m_leaves + id]); }
   std::size_t size() const { return m_size; }

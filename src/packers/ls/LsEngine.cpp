@@ -558,6 +558,16 @@ LsStop LsEngine::run(std::int64_t max_events) {
     const std::uint32_t i = m_queue.top();
     const double time = m_queue.top_time();
     if (!(time < no_collision)) return LsStop::Frozen;
+    if (m_prefetch) {
+      // The next event is most often the runner-up of this one (this event's spheres are
+      // usually scheduled later): its slot and record are requested now, to arrive while
+      // this event is processed.
+      const std::uint32_t next = m_queue.runner_up();
+      if (next < m_slot.size()) {
+        prefetch_slot(next);
+        __builtin_prefetch(m_s.particles.data() + next);
+      }
+    }
     const Pending e = m_slot[i].event;
     m_s.time = time;
     if (e.partner >= 0) {

@@ -20,6 +20,15 @@ std::uint32_t brute_top(const std::vector<double>& t) {
   }
   return best;
 }
+// The second in that order: the earliest of the others.
+std::uint32_t brute_runner_up(const std::vector<double>& t) {
+  const std::uint32_t top = brute_top(t);
+  std::uint32_t best = top == 0 ? 1 : 0;
+  for (std::uint32_t i = 0; i < t.size(); ++i) {
+    if (i != top && t[i] < t[best]) best = i;
+  }
+  return best;
+}
 }  // namespace
 
 TEST_CASE("event queue: a new queue holds every id at +infinity", "[ls][queue]") {
@@ -30,6 +39,9 @@ TEST_CASE("event queue: a new queue holds every id at +infinity", "[ls][queue]")
   q.update(3, 1.0);
   REQUIRE(q.top() == 3);
   REQUIRE(q.time(3) == 1.0);
+  REQUIRE(q.runner_up() == 0);
+  const EventQueue single(1);
+  REQUIRE(single.runner_up() >= single.size());  // no other id
 }
 
 TEST_CASE("event queue agrees with a linear scan under random updates", "[ls][queue]") {
@@ -43,6 +55,7 @@ TEST_CASE("event queue agrees with a linear scan under random updates", "[ls][qu
   for (int step = 0; step < 20000; ++step) {
     REQUIRE(q.top() == brute_top(t));
     REQUIRE(q.top_time() == t[q.top()]);
+    REQUIRE(q.runner_up() == brute_runner_up(t));
     // The event loop's pattern: the top moves later, a few others move earlier or later;
     // times are drawn from a coarse set so that ties occur.
     const std::uint32_t top = q.top();
