@@ -88,13 +88,36 @@ std::size_t CellGrid::cell_of(const Level& g, const Vec3& x) const {
 
 void CellGrid::insert(std::uint32_t id, const Vec3& x, double radius) {
   if (!x.allFinite()) throw std::invalid_argument("CellGrid::insert: position is not finite");
-  Level& g = m_levels[level_of(radius)];
-  if (id >= m_next.size()) m_next.resize(static_cast<std::size_t>(id) + 1, -1);
+  const std::size_t level = level_of(radius);
+  Level& g = m_levels[level];
+  if (id >= m_next.size()) {
+    m_next.resize(static_cast<std::size_t>(id) + 1, -1);
+    m_cell_of.resize(m_next.size(), 0);
+    m_level_of.resize(m_next.size(), 0);
+  }
   const std::size_t cell = cell_of(g, x);
   m_next[id] = g.head[cell];
   g.head[cell] = static_cast<std::int32_t>(id);
+  m_cell_of[id] = static_cast<std::uint32_t>(cell);
+  m_level_of[id] = static_cast<std::uint8_t>(level);
   ++g.population;
   ++m_count;
+}
+
+void CellGrid::remove(std::uint32_t id) {
+  // The cell is the one recorded at insertion, not recomputed from a position: a position
+  // moved by a period may floor into the neighbouring cell by one rounding.
+  if (id >= m_next.size()) throw std::logic_error("CellGrid::remove: id was never inserted");
+  Level& g = m_levels[m_level_of[id]];
+  std::int32_t* link = &g.head[m_cell_of[id]];
+  while (*link != static_cast<std::int32_t>(id)) {
+    if (*link < 0) throw std::logic_error("CellGrid::remove: id is not in the grid");
+    link = &m_next[static_cast<std::size_t>(*link)];
+  }
+  *link = m_next[id];
+  m_next[id] = -1;
+  --g.population;
+  --m_count;
 }
 
 }  // namespace beadpack

@@ -26,8 +26,12 @@ class CellGrid {
 
   const Domain& domain() const { return m_domain; }
   void clear();
-  /// Adds sphere `id` (ids are small integers; memory grows to the largest id).
+  /// Adds sphere `id` (ids are small integers; memory grows to the largest id). An id is
+  /// inserted at most once until it is removed.
   void insert(std::uint32_t id, const Vec3& x, double radius);
+  /// Takes out sphere `id` (inserted before), so that it can be inserted again where it has
+  /// moved; O(spheres in its cell). logic_error when `id` is not in the grid.
+  void remove(std::uint32_t id);
   std::size_t size() const { return m_count; }
   std::size_t level_count() const { return m_levels.size(); }
   /// The level a sphere of this radius goes to (0 holds the largest spheres).
@@ -114,6 +118,8 @@ class CellGrid {
   double m_r_max = 0.0;
   std::vector<Level> m_levels;
   std::vector<std::int32_t> m_next;
+  std::vector<std::uint32_t> m_cell_of;  // where each id was inserted, for remove
+  std::vector<std::uint8_t> m_level_of;
   std::size_t m_count = 0;
 };
 

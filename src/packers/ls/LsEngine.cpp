@@ -263,12 +263,12 @@ void LsEngine::rebuild_grid() {
     r_min = std::min(r_min, h.radius);
     r_max = std::max(r_max, h.radius);
   }
-  // The grid is queried with the slack as extra reach; a rebuild once the slack reaches half
-  // the smallest neighbourhood keeps the queries of small spheres cheap. A quarter (the
-  // first choice) rebuilt at nearly every renewal once the margin exceeded ~0.3, since one
-  // renewal moves a centre by up to the margin's thickness; at half, rebuilds cost < 1 % at
-  // N = 10^3–10^4 for margins 0.25–0.4 (experiments/ls-notes.md).
+  // Each renewal moves its sphere's entry, so the grid always holds the present
+  // neighbourhoods; only a renewed neighbourhood larger than the grid's largest reaches past
+  // its level, by the slack the queries add. A rebuild once the slack reaches half the
+  // smallest neighbourhood keeps the queries of small spheres cheap.
   m_slack_limit = 0.5 * r_min;
+  m_grid_r_max = r_max;
   ++m_s.grid_rebuilds;
   Domain domain;
   domain.lower = m_s.bounds.lower;
@@ -278,12 +278,8 @@ void LsEngine::rebuild_grid() {
   // slack as reach then spans a few more cells at the edges, but each cell holds fewer
   // spheres — 1.29× faster at N = 10^5, where each candidate is a cache miss.
   m_grid.emplace(domain, r_min, r_max, 0.0);
-  m_grid_centre.resize(n);
-  m_grid_radius.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) {
     m_grid->insert(i, m_s.neighbourhoods[i].centre, m_s.neighbourhoods[i].radius);
-    m_grid_centre[i] = m_s.neighbourhoods[i].centre;
-    m_grid_radius[i] = m_s.neighbourhoods[i].radius;
   }
   m_slack = 0.0;
 }
@@ -298,10 +294,13 @@ void LsEngine::renew(std::uint32_t i) {
   hood.centre = p.x;
   hood.radius = neighbourhood_radius(p.a, m_s.scale_at(m_s.time));
 
-  Vec3 drift = hood.centre - m_grid_centre[i];
-  min_image(drift);
-  m_slack = std::max(m_slack, drift.norm() + (hood.radius - m_grid_radius[i]));
-  if (m_slack > m_slack_limit) rebuild_grid();
+  m_slack = std::max(m_slack, hood.radius - m_grid_r_max);
+  if (m_slack > m_slack_limit) {
+    rebuild_grid();
+  } else {
+    m_grid->remove(i);
+    m_grid->insert(i, hood.centre, hood.radius);
+  }
 
   const std::uint64_t old_mark = m_epoch;
   const std::uint64_t new_mark = m_epoch + 1;

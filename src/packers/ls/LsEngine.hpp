@@ -191,9 +191,8 @@ class LsEngine {
   std::vector<std::uint32_t, CacheAlignedAllocator<std::uint32_t>> m_pool;
 
   std::optional<CellGrid> m_grid;       // neighbourhood centres as of the last rebuild
-  std::vector<Vec3> m_grid_centre;
-  std::vector<double> m_grid_radius;
-  double m_slack = 0.0;                 // how far any neighbourhood reaches past its grid entry
+  double m_grid_r_max = 0.0;            // the largest neighbourhood when the grid was built
+  double m_slack = 0.0;                 // how far any neighbourhood reaches past its level's
   double m_slack_limit = 0.0;           // rebuild beyond this
   std::vector<std::uint64_t> m_mark;
   std::uint64_t m_epoch = 2;

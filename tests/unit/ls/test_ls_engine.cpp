@@ -165,7 +165,7 @@ TEST_CASE("ls engine: the collision virial gives the Carnahan-Starling pressure 
 TEST_CASE("ls engine: neighbour lists stay complete and symmetric through renewals, 1:3 mixture",
           "[ls][engine]") {
   // Every 9th sphere three times larger (so no two large ones are lattice neighbours); fast
-  // growth and a small margin force many renewals and grid rebuilds.
+  // growth and a small margin force many renewals (each moves its grid entry) and rebuilds.
   LsState s = lattice_state(8, 0.15, 11, 1.0, 3.0, 9);
   s.growth_rate = 0.05;
   LsControl control;
@@ -177,6 +177,8 @@ TEST_CASE("ls engine: neighbour lists stay complete and symmetric through renewa
     REQUIRE(engine.neighbour_lists_consistent());
   }
   REQUIRE(engine.state().exits > 1000);
+  // Renewed neighbourhoods outgrow the grid's largest as the spheres grow: rebuilds happen.
+  REQUIRE(engine.state().grid_rebuilds > 2);
   REQUIRE(engine.packing_fraction() > 0.3);
   REQUIRE(min_gap_rel(engine) > -tol::hard_overlap_rel);
 }

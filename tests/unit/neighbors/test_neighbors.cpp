@@ -1,7 +1,9 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <set>
+#include <stdexcept>
 #include <utility>
 
 #include "core/Rng.hpp"
@@ -111,4 +113,53 @@ TEST_CASE("incremental grid queries find every sphere within reach", "[neighbors
       if ((x[j] - p).norm() < rp + r[j] + 0.05) REQUIRE(found.count(j) == 1);
     }
   }
+}
+
+TEST_CASE("grid entries moved by remove and insert are found where they are now, and only there",
+          "[neighbors]") {
+  // The ls renewals move one neighbourhood at a time (remove, then insert at its new
+  // centre). After many moves — some by whole periods, which floor into a cell by rounding —
+  // every query must find each sphere at its present position and never a removed one.
+  Domain d;
+  d.lower = Vec3(0, 0, 0);
+  d.upper = Vec3(2, 2, 2);
+  d.periodic = {true, true, false};
+  CellGrid grid(d, 0.02, 0.1, 0.0);
+  Rng rng(8);
+  std::vector<Vec3> x;
+  std::vector<double> r;
+  random_spheres(rng, d, 600, 0.03, 0.1, 0.2, x, r);
+  for (std::uint32_t i = 0; i < x.size(); ++i) grid.insert(i, x[i], r[i]);
+  std::vector<bool> present(x.size(), true);
+  for (int step = 0; step < 3000; ++step) {
+    const auto i = static_cast<std::uint32_t>(rng.below(x.size()));
+    if (present[i]) grid.remove(i);
+    if (rng.uniform() < 0.1) {
+      present[i] = false;  // stays out
+      continue;
+    }
+    x[i] += Vec3(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2));
+    if (step % 7 == 0) x[i].x() += 2.0;  // a whole period: the same place
+    r[i] = std::min(0.1, r[i] * rng.uniform(0.95, 1.1));
+    grid.insert(i, x[i], r[i]);
+    present[i] = true;
+  }
+  std::size_t count = 0;
+  for (bool p : present) count += p ? 1 : 0;
+  REQUIRE(grid.size() == count);
+  REQUIRE(count < x.size());  // some were left out
+  for (int q = 0; q < 300; ++q) {
+    const Vec3 p(rng.uniform(0, 2), rng.uniform(0, 2), rng.uniform(0, 2));
+    const double rp = rng.uniform(0.01, 0.2);
+    std::set<std::uint32_t> found;
+    grid.for_each_candidate(p, rp, 0.0, [&](std::uint32_t j) {
+      REQUIRE(present[j]);
+      REQUIRE(found.insert(j).second);  // each sphere once
+    });
+    for (std::uint32_t j = 0; j < x.size(); ++j) {
+      if (present[j] && d.minimum_image(x[j] - p).norm() < rp + r[j]) REQUIRE(found.count(j) == 1);
+    }
+  }
+  const auto absent = static_cast<std::uint32_t>(std::find(present.begin(), present.end(), false) - present.begin());
+  REQUIRE_THROWS_AS(grid.remove(absent), std::logic_error);
 }
