@@ -186,11 +186,11 @@ class LsEngine {
   EventQueue m_queue;
   std::vector<Wall> m_walls;
 
-  // Rows start on a cache line (block capacities are multiples of 16 indices), so a list of
-  // up to 16 neighbours is one line.
+  // The rows longer than a slot holds (large spheres of a mixture, wide margins). Blocks
+  // start on a cache line (capacities are multiples of 16 indices).
   std::vector<std::uint32_t, CacheAlignedAllocator<std::uint32_t>> m_pool;
 
-  std::optional<CellGrid> m_grid;       // neighbourhood centres as of the last rebuild
+  std::optional<CellGrid> m_grid;       // the present neighbourhoods (each renewal moves its entry)
   double m_grid_r_max = 0.0;            // the largest neighbourhood when the grid was built
   double m_slack = 0.0;                 // how far any neighbourhood reaches past its level's
   double m_slack_limit = 0.0;           // rebuild beyond this
