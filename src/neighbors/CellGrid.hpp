@@ -27,7 +27,9 @@ class CellGrid {
   const Domain& domain() const { return m_domain; }
   void clear();
   /// Adds sphere `id` (ids are small integers; memory grows to the largest id). An id is
-  /// inserted at most once until it is removed.
+  /// inserted at most once until it is removed or the grid is cleared. A radius above the
+  /// constructor's `r_max` goes to the largest level, and queries must then add the excess
+  /// to their `reach`.
   void insert(std::uint32_t id, const Vec3& x, double radius);
   /// Takes out sphere `id` (inserted before), so that it can be inserted again where it has
   /// moved; O(spheres in its cell). logic_error when `id` is not in the grid.
@@ -38,7 +40,8 @@ class CellGrid {
   std::size_t level_of(double radius) const;
 
   /// Calls `visit(j)` for every inserted sphere j that may lie within `radius + r_j + reach`
-  /// of `x` (a superset: the caller measures the distance, with `domain().minimum_image`).
+  /// of `x` (a superset: the caller measures the distance, with `domain().minimum_image`),
+  /// for r_j up to the constructor's `r_max` plus `reach`.
   /// With `larger_only`, only levels holding spheres at least as large as `radius`'s level.
   template <class Visit>
   void for_each_candidate(const Vec3& x, double radius, double reach, Visit&& visit,

@@ -40,8 +40,9 @@ constexpr std::int32_t no_partner = -1;
 constexpr std::int32_t exit_event = -2;
 constexpr std::int32_t first_wall = -3;  // wall w is first_wall − w
 constexpr std::uint32_t min_capacity = 16;
-// Rows are read four entries at a time (earliest_contact), so every slot of a block holds a
-// valid index; blocks are whole cache lines (16 indices), so a row starts on a line.
+// Rows are read four entries at a time (earliest_contact), so every entry of a pool block and
+// of a slot's inline row holds a valid index; blocks are whole cache lines (16 indices), so
+// a row starts on a line.
 constexpr std::uint32_t row_align = static_cast<std::uint32_t>(cache_line_bytes / sizeof(std::uint32_t));
 static_assert(row_align % scan_width == 0 && min_capacity % row_align == 0);
 std::uint32_t block_capacity(std::uint32_t count) {
@@ -177,6 +178,7 @@ void LsEngine::build_lists() {
   m_pool.clear();
   for (std::uint32_t i = 0; i < n; ++i) {
     const auto neighbours = list.of(i);
+    m_slot[i].capacity = 0;  // the pool is empty: no block to reuse
     set_row(i, neighbours.data(), static_cast<std::uint32_t>(neighbours.size()));
   }
 }
@@ -350,6 +352,12 @@ bool LsEngine::neighbour_lists_consistent() const {
   const std::size_t n = m_s.particles.size();
   for (std::uint32_t i = 0; i < n; ++i) {
     const Slot& slot = m_slot[i];
+    // The scan reads rows four entries at a time: the entries past the count that it reads
+    // must be sphere indices too.
+    const std::uint32_t read = (slot.count + (scan_width - 1)) / scan_width * scan_width;
+    for (std::uint32_t k = slot.count; k < read; ++k) {
+      if (row(slot)[k] >= n) return false;
+    }
     std::vector<std::uint32_t> listed(row(slot), row(slot) + slot.count);
     std::sort(listed.begin(), listed.end());
     if (std::adjacent_find(listed.begin(), listed.end()) != listed.end()) return false;

@@ -170,6 +170,7 @@ class LsEngine {
     std::uint32_t unused[3];
     std::uint32_t inline_row[slot_row_capacity];
   };
+  static_assert(sizeof(Slot) == 128, "a slot is two cache lines (prefetch_slot)");
   const std::uint32_t* row(const Slot& s) const { return s.capacity == 0 ? s.inline_row : m_pool.data() + s.offset; }
   std::uint32_t* row(Slot& s) { return s.capacity == 0 ? s.inline_row : m_pool.data() + s.offset; }
   void set_row(std::uint32_t i, const std::uint32_t* neighbours, std::uint32_t count);

@@ -199,7 +199,9 @@ TEST_CASE("ls engine: lists longer than a slot holds move to the pool and back i
   for (int round = 0; round < 8; ++round) {
     engine.run(20000);
     longest = std::max(longest, engine.max_neighbours());
-    engine.rescale();  // compacts the pool once holes fill two thirds of it
+    // Compacts the pool once holes fill two thirds of it: it does here (an off-by-one in
+    // the compaction's copy fails this test, checked).
+    engine.rescale();
     REQUIRE(engine.neighbour_lists_consistent());
   }
   REQUIRE(longest > LsEngine::slot_row_capacity);  // the pool was used, or the test tests nothing
