@@ -35,6 +35,8 @@ class CellGrid {
   /// moved; O(spheres in its cell). logic_error when `id` is not in the grid.
   void remove(std::uint32_t id);
   std::size_t size() const { return m_count; }
+  /// The largest radius the grid was built for (the constructor's `r_max`).
+  double r_max() const { return m_r_max; }
   std::size_t level_count() const { return m_levels.size(); }
   /// The level a sphere of this radius goes to (0 holds the largest spheres).
   std::size_t level_of(double radius) const;

@@ -124,17 +124,14 @@ static_assert(sizeof(LsParticle) == 64, "the scan loads a sphere as two 32-byte 
   // The earliest lane, then the smallest index among the lanes holding it, by swapping
   // pairs and halves (no branch: which lane wins is a coin toss). A lane never holds an
   // index past count unless its time is +∞.
-  const auto lane_min = [](V4 v) {
-    V4 m = v < __builtin_shuffle(v, M4{1, 0, 3, 2}) ? v : __builtin_shuffle(v, M4{1, 0, 3, 2});
-    const V4 halves = __builtin_shuffle(m, M4{2, 3, 0, 1});
-    return m < halves ? m : halves;
+  const auto lane_min = [](auto v) {  // the least of four lanes, in every lane
+    const auto pairs = __builtin_shuffle(v, M4{1, 0, 3, 2});
+    v = v < pairs ? v : pairs;
+    const auto halves = __builtin_shuffle(v, M4{2, 3, 0, 1});
+    return v < halves ? v : halves;
   };
   const V4 earliest = lane_min(best);
-  M4 index = best == earliest ? best_index : end;
-  const M4 index_pairs = __builtin_shuffle(index, M4{1, 0, 3, 2});
-  index = index < index_pairs ? index : index_pairs;
-  const M4 index_halves = __builtin_shuffle(index, M4{2, 3, 0, 1});
-  index = index < index_halves ? index : index_halves;
+  const M4 index = lane_min(best == earliest ? best_index : end);
   if (!(earliest[0] < infinity)) return {infinity, count};
   return {earliest[0], static_cast<std::uint32_t>(index[0])};
 }

@@ -205,27 +205,17 @@ void LsEngine::set_row(std::uint32_t i, const std::uint32_t* neighbours, std::ui
 
 void LsEngine::add_neighbour(std::uint32_t owner, std::uint32_t j) {
   Slot& s = m_slot[owner];
-  if (s.capacity == 0) {
-    if (s.count < slot_row_capacity) {
-      s.inline_row[s.count++] = j;
-      return;
-    }
-    // The slot is full: the row moves to a pool block with twice the room.
+  const std::uint32_t room = s.capacity == 0 ? slot_row_capacity : s.capacity;
+  if (s.count == room) {
+    // Full (the slot or its block): the row moves to the end of the pool with twice the
+    // room; a block's hole is reclaimed by compact_pool at the next rescaling.
     const auto offset = static_cast<std::uint32_t>(m_pool.size());
-    m_pool.resize(m_pool.size() + 2 * slot_row_capacity, 0);
-    std::copy_n(s.inline_row, s.count, m_pool.begin() + offset);
+    m_pool.resize(m_pool.size() + 2 * static_cast<std::size_t>(room), 0);
+    std::copy_n(row(s), s.count, m_pool.begin() + offset);  // row(s) after the resize: still valid
     s.offset = offset;
-    s.capacity = 2 * slot_row_capacity;
-  } else if (s.count == s.capacity) {
-    // Move the block to the end of the pool with twice the room; the hole is reclaimed by
-    // compact_pool at the next rescaling.
-    const auto offset = static_cast<std::uint32_t>(m_pool.size());
-    m_pool.resize(m_pool.size() + 2 * static_cast<std::size_t>(s.capacity), 0);
-    std::copy_n(m_pool.begin() + s.offset, s.count, m_pool.begin() + offset);
-    s.offset = offset;
-    s.capacity *= 2;
+    s.capacity = 2 * room;
   }
-  m_pool[s.offset + s.count++] = j;
+  row(s)[s.count++] = j;
 }
 
 void LsEngine::remove_neighbour(std::uint32_t owner, std::uint32_t j) {
@@ -270,7 +260,6 @@ void LsEngine::rebuild_grid() {
   // its level, by the slack the queries add. A rebuild once the slack reaches half the
   // smallest neighbourhood keeps the queries of small spheres cheap.
   m_slack_limit = 0.5 * r_min;
-  m_grid_r_max = r_max;
   ++m_s.grid_rebuilds;
   Domain domain;
   domain.lower = m_s.bounds.lower;
@@ -296,7 +285,7 @@ void LsEngine::renew(std::uint32_t i) {
   hood.centre = p.x;
   hood.radius = neighbourhood_radius(p.a, m_s.scale_at(m_s.time));
 
-  m_slack = std::max(m_slack, hood.radius - m_grid_r_max);
+  m_slack = std::max(m_slack, hood.radius - m_grid->r_max());
   if (m_slack > m_slack_limit) {
     rebuild_grid();
   } else {

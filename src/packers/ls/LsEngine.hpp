@@ -87,8 +87,8 @@ class LsEngine {
   bool neighbour_lists_consistent() const;
 
  private:
-  // What a sphere's Slot keeps of its next event; the time is in the queue. Eight bytes, so
-  // that at 10^5 spheres the slots stay in cache (the first read of every event).
+  // What a sphere's Slot keeps of its next event; the time is in the queue, so that the
+  // slot's first line also holds the list's count and first neighbours.
   struct Pending {
     std::int32_t partner;         // ≥ 0: sphere; otherwise exit_event or a wall code
     std::uint32_t partner_count;  // the partner's collision count when predicted
@@ -192,7 +192,6 @@ class LsEngine {
   std::vector<std::uint32_t, CacheAlignedAllocator<std::uint32_t>> m_pool;
 
   std::optional<CellGrid> m_grid;       // the present neighbourhoods (each renewal moves its entry)
-  double m_grid_r_max = 0.0;            // the largest neighbourhood when the grid was built
   double m_slack = 0.0;                 // how far any neighbourhood reaches past its level's
   double m_slack_limit = 0.0;           // rebuild beyond this
   std::vector<std::uint64_t> m_mark;

@@ -9,7 +9,8 @@
 using namespace beadpack;
 
 TEST_CASE("cache-aligned vectors start on a cache line, also after growing", "[core]") {
-  // The ls packer relies on this for its neighbour rows (a row of 16 indices is one line).
+  // The ls packer relies on this for the pool blocks of its long neighbour lists (16
+  // indices to a line).
   std::vector<std::uint32_t, CacheAlignedAllocator<std::uint32_t>> v(3, 7u);
   for (int round = 0; round < 12; ++round) {
     REQUIRE(reinterpret_cast<std::uintptr_t>(v.data()) % cache_line_bytes == 0);
