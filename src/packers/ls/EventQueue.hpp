@@ -25,6 +25,8 @@
 #include <span>
 #include <vector>
 
+#include "core/LargeArray.hpp"
+
 namespace beadpack {
 
 /// One time per id (ids 0..n−1), the earliest on top. Ties are broken by the smaller id, so
@@ -93,7 +95,7 @@ class EventQueue {
 
   std::size_t m_size = 0;    // ids
   std::size_t m_leaves = 1;  // a power of two ≥ m_size: leaf of id k at m_leaves + k
-  std::vector<Key> m_tree;   // [1] the root, [k] the earlier of [2k] and [2k+1]; [0] unused
+  LargeArray<Key> m_tree;    // [1] the root, [k] the earlier of [2k] and [2k+1]; [0] unused
 };
 
 }  // namespace beadpack

@@ -352,7 +352,7 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, con
   std::iota(order.begin(), order.end(), 0);
   auto sort_spatially = [&order](LsState& s) {
     const std::vector<std::size_t> by_cell = spatial_order(s);
-    std::vector<LsParticle> particles(s.particles.size());
+    LargeArray<LsParticle> particles(s.particles.size());
     std::vector<std::size_t> composed(order.size());
     for (std::size_t k = 0; k < by_cell.size(); ++k) {
       particles[k] = s.particles[by_cell[k]];
@@ -360,7 +360,7 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, con
     }
     s.particles.swap(particles);
     if (!s.neighbourhoods.empty()) {
-      std::vector<LsNeighbourhood> hoods(s.neighbourhoods.size());
+      LargeArray<LsNeighbourhood> hoods(s.neighbourhoods.size());
       for (std::size_t k = 0; k < by_cell.size(); ++k) hoods[k] = s.neighbourhoods[by_cell[k]];
       s.neighbourhoods.swap(hoods);
     }

@@ -17,7 +17,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/CacheAligned.hpp"
+#include "core/LargeArray.hpp"
 #include "neighbors/CellGrid.hpp"
 #include "packers/ls/ContactScan.hpp"
 #include "packers/ls/EventQueue.hpp"
@@ -179,9 +179,9 @@ class LsEngine {
     __builtin_prefetch(line);
     __builtin_prefetch(line + 64);
   }
-  std::vector<Slot> m_slot;
+  LargeArray<Slot> m_slot;
   // Collisions of each sphere since the start; a prediction with an older count is stale.
-  std::vector<std::uint32_t> m_collisions;
+  LargeArray<std::uint32_t> m_collisions;
   bool m_prefetch = false;                   // see prefetch_above_bytes
   const ScanIsa m_scan_isa = best_scan_isa();  // every instruction set gives the same bits
   EventQueue m_queue;
@@ -189,12 +189,12 @@ class LsEngine {
 
   // The rows longer than a slot holds (large spheres of a mixture, wide margins). Blocks
   // start on a cache line (capacities are multiples of 16 indices).
-  std::vector<std::uint32_t, CacheAlignedAllocator<std::uint32_t>> m_pool;
+  LargeArray<std::uint32_t> m_pool;
 
   std::optional<CellGrid> m_grid;       // the present neighbourhoods (each renewal moves its entry)
   double m_slack = 0.0;                 // how far any neighbourhood reaches past its level's
   double m_slack_limit = 0.0;           // rebuild beyond this
-  std::vector<std::uint64_t> m_mark;
+  LargeArray<std::uint64_t> m_mark;
   std::uint64_t m_epoch = 2;
   std::vector<std::uint32_t> m_scratch;
   Vec3 m_image_inverse = Vec3::Zero();  // 1/L on periodic axes, 0 on the others (see predict)

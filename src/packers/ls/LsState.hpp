@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/LargeArray.hpp"
 #include "core/Rng.hpp"
 #include "core/Vec3.hpp"
 
@@ -58,8 +59,8 @@ struct LsBounds {
 /// Everything about a run that an exact resume needs.
 struct LsState {
   LsBounds bounds;
-  std::vector<LsParticle> particles;
-  std::vector<LsNeighbourhood> neighbourhoods;  ///< empty: centred on the spheres at the start
+  LargeArray<LsParticle> particles;
+  LargeArray<LsNeighbourhood> neighbourhoods;  ///< empty: centred on the spheres at the start
 
   double time = 0.0;            ///< now, measured from the time base
   double elapsed = 0.0;         ///< simulated time before the time base
