@@ -304,8 +304,11 @@ void LsEngine::renew(std::uint32_t i) {
   m_scratch.clear();
   const Vec3 c = hood.centre;
   const double radius = hood.radius;
+  // The grid holds each sphere once and a query visits each cell once, so no candidate
+  // comes twice: the marks are read only for the accepted ones (testing every candidate's
+  // mark was a second cache miss per candidate at N = 10^5).
   m_grid->for_each_candidate(c, radius, m_slack, [&](std::uint32_t j) {
-    if (j == i || m_mark[j] == new_mark) return;
+    if (j == i) return;
     Vec3 d = m_s.neighbourhoods[j].centre - c;
     min_image(d);
     const double reach = radius + m_s.neighbourhoods[j].radius;
@@ -562,6 +565,7 @@ LsStop LsEngine::run(std::int64_t max_events) {
       if (next < m_slot.size()) {
         prefetch_slot(next);
         __builtin_prefetch(m_s.particles.data() + next);
+        __builtin_prefetch(m_s.neighbourhoods.data() + next);
       }
     }
     const Pending e = m_slot[i].event;
@@ -576,10 +580,15 @@ LsStop LsEngine::run(std::int64_t max_events) {
         continue;
       }
       if (m_prefetch) {
+        // j's slot and neighbourhood were not asked for ahead (i's were, as the runner-up):
+        // requested here, they arrive while i's neighbours are requested and the pair
+        // collides, and j's row is read only then.
+        prefetch_slot(j);
+        __builtin_prefetch(m_s.neighbourhoods.data() + j);
         prefetch_neighbours(i);
-        prefetch_neighbours(j);
       }
       collide(i, j);
+      if (m_prefetch) prefetch_neighbours(j);
       ++m_s.events;
       ++m_s.collisions;
       schedule(i);
