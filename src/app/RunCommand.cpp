@@ -11,6 +11,7 @@
 #include "app/RunPipeline.hpp"
 #include "app/TerminalProgress.hpp"
 #include "core/Errors.hpp"
+#include "io/LammpsDump.hpp"
 #include "io/PackingFile.hpp"
 #include "scene/SceneFile.hpp"
 
@@ -29,6 +30,47 @@ struct RunArgs {
   bool quiet = false;
 };
 
+// The packing an ls run starts from (--from) and the container it starts in. A periodic ls
+// box is the packer's own (its side comes from ls.initial_fraction), and only a LAMMPS dump
+// carries it: a dump periodic on all three axes, such as the packing.dump of a periodic run,
+// is continued in its box. Anything else starts in the scene's container, and a CSV file's
+// spheres outside a periodic scene box are refused with the way out named.
+Packing read_start_packing(const std::string& path, const Scene& scene) {
+  const bool periodic_ls = scene.ls.boundary == LsSettings::Boundary::Periodic;
+  std::vector<std::string> species_names;
+  for (const auto& species : scene.species) species_names.push_back(species.name);
+  if (packing_format_of_file(path) == PackingFormat::LammpsDump) {
+    // Types are species in the scene's order, as beadpack writes them (type = index + 1).
+    LammpsDump frame = read_lammps_dump_frame(path, species_names);
+    Packing start = std::move(frame.packing);
+    const bool periodic_box = frame.periodic[0] && frame.periodic[1] && frame.periodic[2];
+    if (periodic_ls && periodic_box) {
+      if (frame.triclinic) {
+        throw InputError("--from " + path + ": the dump's box is triclinic; ls.boundary = periodic needs a rectangular box");
+      }
+      for (Vec3& x : start.x) x -= frame.lower;
+      start.container = Container::box(frame.upper - frame.lower, {true, true, true});
+      return start;
+    }
+    start.container = scene.container;
+    return start;
+  }
+  Packing start = read_packing_file(path);
+  start.container = scene.container;
+  if (periodic_ls && !start.container.is_cylinder()) {
+    for (std::size_t i = 0; i < start.size(); ++i) {
+      if (start.container.contains(start.x[i])) continue;
+      throw InputError("--from " + path + ": sphere id " + std::to_string(start.id[i]) +
+                       " lies outside the scene's periodic box (container.size = [" +
+                       format_value(start.container.size.x()) + ", " + format_value(start.container.size.y()) +
+                       ", " + format_value(start.container.size.z()) +
+                       "] m); a CSV file does not carry the box of the run that wrote it: start from that "
+                       "run's packing.dump, which does, or set container.size to the box");
+    }
+  }
+  return start;
+}
+
 int run_command(const RunArgs& args) {
   if (!args.resume.empty()) {
     throw InputError("--resume " + args.resume + ": checkpoint and resume are not built yet");
@@ -41,8 +83,7 @@ int run_command(const RunArgs& args) {
   Packing start;
   if (!args.from.empty()) {
     if (method != Method::Ls) throw InputError("--from " + args.from + ": only --method ls starts from a packing");
-    start = read_packing_file(args.from);
-    start.container = scene.container;
+    start = read_start_packing(args.from, scene);
     options.start = &start;
   }
   const std::string out = args.out.empty() ? "runs/" + scene.name + "-" + args.method + "-" + std::to_string(args.seed)
@@ -68,7 +109,7 @@ void add_run_command(CLI::App& cli, Action& chosen) {
   cmd->add_option("--out", args->out, "Output folder (default runs/<scene>-<method>-<seed>)");
   cmd->add_option("--set", args->overrides, "Override a scene key: section.key=value (repeatable)");
   cmd->add_option("--resume", args->resume, "Continue an interrupted run from its checkpoint folder");
-  cmd->add_option("--from", args->from, "ls: start from this packing file instead of at random");
+  cmd->add_option("--from", args->from, "ls: start from this packing (CSV, or a LAMMPS dump, whose box a periodic run keeps) instead of at random");
   cmd->add_option("--threads", args->threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", args->quiet, "No progress or summary on stderr");
   cmd->callback([&chosen, args] { chosen = [args] { return run_command(*args); }; });

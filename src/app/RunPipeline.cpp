@@ -34,6 +34,9 @@ RunOutcome run_and_analyze(const Scene& scene, Method method, std::uint64_t seed
     ensure_directory(out_dir);
     write_packing_file(out_dir / "packing.csv", packing);
     write_packing_file(out_dir / "packing.vtk", packing);
+    // The dump carries the box (periodic axes flagged pp): OVITO shows the periodic cell, and
+    // an ls run continues in it with --from.
+    write_packing_file(out_dir / "packing.dump", packing);
     write_file_atomic(out_dir / "report.json", outcome.report.dump(2) + "\n");
     write_file_atomic(out_dir / "run.json", outcome.run.dump(2) + "\n");
   }

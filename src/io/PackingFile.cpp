@@ -231,8 +231,7 @@ PackingFormat packing_format_for_path(const std::filesystem::path& path) {
       "and .vtk (legacy VTK polydata)");
 }
 
-Packing read_packing_file(const std::filesystem::path& path,
-                          const std::vector<std::string>& dump_type_names) {
+PackingFormat packing_format_of_file(const std::filesystem::path& path) {
   // Only the head is needed to tell the formats apart; the chosen reader reads the whole file.
   const std::string name = path.string();
   const std::string head = packing_text::read_whole(path, name, 1 << 16);
@@ -250,8 +249,8 @@ Packing read_packing_file(const std::filesystem::path& path,
       break;
     }
   }
-  if (first.starts_with("ITEM:")) return read_lammps_dump(path, dump_type_names);
-  if (first.find(',') != std::string_view::npos) return read_packing_csv(path);
+  if (first.starts_with("ITEM:")) return PackingFormat::LammpsDump;
+  if (first.find(',') != std::string_view::npos) return PackingFormat::Csv;
   // Both readers would fail; the message says what either format needs.
   const std::string allowed =
       "allowed are CSV with the header 'id,species,x,y,z,r' and LAMMPS/LIGGGHTS text dumps "
@@ -261,6 +260,12 @@ Packing read_packing_file(const std::filesystem::path& path,
   throw InputError("'" + name + "' line " + std::to_string(first_line) + ": " +
                    packing_text::quote_token(first) +
                    " begins neither a packing CSV nor a LAMMPS dump: " + allowed);
+}
+
+Packing read_packing_file(const std::filesystem::path& path,
+                          const std::vector<std::string>& dump_type_names) {
+  if (packing_format_of_file(path) == PackingFormat::LammpsDump) return read_lammps_dump(path, dump_type_names);
+  return read_packing_csv(path);
 }
 
 void write_packing_file(const std::filesystem::path& path, const Packing& packing) {

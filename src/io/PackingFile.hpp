@@ -25,8 +25,13 @@ enum class PackingFormat {
 /// .lammpstrj or .lammps; .vtk. InputError naming the path and the allowed extensions otherwise.
 PackingFormat packing_format_for_path(const std::filesystem::path& path);
 
-/// Reads a CSV packing or a LAMMPS/LIGGGHTS dump, told apart by content: the first non-blank
-/// line starting `ITEM:` is a dump, one holding a comma is CSV (its header is then checked).
+/// The format of a packing file to be read, told by content: the first non-blank line
+/// starting `ITEM:` is a dump, one holding a comma is CSV. InputError naming the file (and the
+/// line) for anything else.
+PackingFormat packing_format_of_file(const std::filesystem::path& path);
+
+/// Reads a CSV packing or a LAMMPS/LIGGGHTS dump, told apart by content
+/// (packing_format_of_file; a CSV header is then checked).
 /// `dump_type_names[t - 1]` names dump type t (empty: types are named "1", "2", ...); unused
 /// for CSV. The container is left default: the caller sets it. InputError naming the file
 /// (and the line) for anything else.
