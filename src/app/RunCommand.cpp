@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include <omp.h>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -11,7 +12,9 @@
 #include "app/RunPipeline.hpp"
 #include "app/TerminalProgress.hpp"
 #include "core/Errors.hpp"
+#include "core/Invariants.hpp"
 #include "io/LammpsDump.hpp"
+#include "io/PackingCsv.hpp"
 #include "io/PackingFile.hpp"
 #include "scene/SceneFile.hpp"
 
@@ -33,39 +36,63 @@ struct RunArgs {
 // The packing an ls run starts from (--from) and the container it starts in. A periodic ls
 // box is the packer's own (its side comes from ls.initial_fraction), and only a LAMMPS dump
 // carries it: a dump periodic on all three axes, such as the packing.dump of a periodic run,
-// is continued in its box. Anything else starts in the scene's container, and a CSV file's
-// spheres outside a periodic scene box are refused with the way out named.
+// is continued in its box. Anything else starts in the scene's container; under
+// ls.boundary = periodic a start that does not fit it is refused with the way out named.
 Packing read_start_packing(const std::string& path, const Scene& scene) {
   const bool periodic_ls = scene.ls.boundary == LsSettings::Boundary::Periodic;
-  std::vector<std::string> species_names;
-  for (const auto& species : scene.species) species_names.push_back(species.name);
+  Packing start;
   if (packing_format_of_file(path) == PackingFormat::LammpsDump) {
-    // Types are species in the scene's order, as beadpack writes them (type = index + 1).
-    LammpsDump frame = read_lammps_dump_frame(path, species_names);
-    Packing start = std::move(frame.packing);
-    const bool periodic_box = frame.periodic[0] && frame.periodic[1] && frame.periodic[2];
-    if (periodic_ls && periodic_box) {
+    std::vector<std::string> species_names;
+    std::string listed;
+    for (const auto& species : scene.species) {
+      species_names.push_back(species.name);
+      listed += (listed.empty() ? "" : ", ") + std::to_string(species_names.size()) + " = " + species.name;
+    }
+    LammpsDump frame;
+    try {
+      // Types are the scene's species in its order, as beadpack writes them (type = index + 1).
+      frame = read_lammps_dump_frame(path, species_names);
+    } catch (const InputError& e) {
+      throw InputError(std::string(e.what()) + " (--from reads dump type t as the scene's species t: " + listed + ")");
+    }
+    start = std::move(frame.packing);
+    if (periodic_ls && frame.periodic[0] && frame.periodic[1] && frame.periodic[2]) {
       if (frame.triclinic) {
         throw InputError("--from " + path + ": the dump's box is triclinic; ls.boundary = periodic needs a rectangular box");
       }
-      for (Vec3& x : start.x) x -= frame.lower;
-      start.container = Container::box(frame.upper - frame.lower, {true, true, true});
+      const Vec3 length = frame.upper - frame.lower;
+      const double diameter = 2.0 * start.max_radius();
+      for (int a = 0; a < 3; ++a) {
+        if (!(length[a] > diameter)) {
+          throw InputError("--from " + path + ": the dump's periodic box is " + format_value(length[a]) +
+                           " m along " + "xyz"[a] + ", not wider than its largest sphere (" + format_value(diameter) +
+                           " m)");
+        }
+      }
+      // LAMMPS wraps atoms back into a periodic box only when it rebuilds its neighbour
+      // lists, so a dump may hold atoms a little outside it: they are folded back.
+      for (Vec3& x : start.x) {
+        x -= frame.lower;
+        for (int a = 0; a < 3; ++a) {
+          x[a] -= length[a] * std::floor(x[a] / length[a]);
+          if (x[a] >= length[a]) x[a] = 0.0;  // −tiny folds to exactly L: the same point as 0
+        }
+      }
+      start.container = Container::box(length, {true, true, true});
       return start;
     }
-    start.container = scene.container;
-    return start;
+  } else {
+    start = read_packing_csv(path);
   }
-  Packing start = read_packing_file(path);
   start.container = scene.container;
-  if (periodic_ls && !start.container.is_cylinder()) {
-    for (std::size_t i = 0; i < start.size(); ++i) {
-      if (start.container.contains(start.x[i])) continue;
-      throw InputError("--from " + path + ": sphere id " + std::to_string(start.id[i]) +
-                       " lies outside the scene's periodic box (container.size = [" +
-                       format_value(start.container.size.x()) + ", " + format_value(start.container.size.y()) +
-                       ", " + format_value(start.container.size.z()) +
-                       "] m); a CSV file does not carry the box of the run that wrote it: start from that "
-                       "run's packing.dump, which does, or set container.size to the box");
+  if (periodic_ls) {
+    try {
+      check_packing(start, "--from " + path);
+    } catch (const InputError& e) {
+      throw InputError(std::string(e.what()) +
+                       "\n  (the start is placed in the scene's container; the box a periodic ls run "
+                       "picked is in the packing.dump it wrote, not in a CSV file: start from that "
+                       "packing.dump, or set container.size to the box)");
     }
   }
   return start;

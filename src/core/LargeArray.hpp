@@ -10,11 +10,12 @@
 // Why huge pages: at 10^5 spheres the ls packer's records, slots and queue span ~25 MB, read
 // at random. With 4 KiB pages that is ~6000 pages, more than the CPU's TLB holds, so most
 // misses also walk the page table; 2 MiB pages cover it with ~13 entries. Measured +8 to
-// +12 % collisions per second at N = 10^5 (experiments/ls-notes.md, session 5). Where the
-// kernel has THP off (`never`) the advice is ignored and nothing else changes: the memory
-// and the results are the same, only the page size differs.
+// +12 % collisions per second in the dilute phase at N = 10^5 (experiments/ls-notes.md,
+// session 5). Where the kernel has THP off (`never`) the advice is ignored: the blocks are
+// still aligned and rounded up, and the results are the same.
 
 #include <cstddef>
+#include <cstdint>
 #include <new>
 #include <vector>
 
@@ -48,6 +49,7 @@ struct LargeArrayAllocator {
   }
 
   T* allocate(std::size_t n) {
+    if (n > (SIZE_MAX - huge_page_bytes) / sizeof(T)) throw std::bad_array_new_length{};
     const std::size_t bytes = block_bytes(n);
     void* p = ::operator new(bytes, block_alignment(n));
     if (bytes >= huge_page_bytes) advise_huge_pages(p, bytes);

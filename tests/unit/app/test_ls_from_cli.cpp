@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -66,10 +67,12 @@ TEST_CASE("a periodic ls run writes its box into packing.dump and continues in i
   REQUIRE(box1.packing.size() == 300);
 
   // Continued from the dump: the same box, the same spheres, and it jams where it was (both
-  // stop at p = 100: within 0.01 of φ, about the spread of repeated runs at N = 300).
+  // stop at p = 100: within 0.01 of φ, about the spread of repeated runs at N = 300). A
+  // different initial fraction makes sure the box is the dump's: a fresh start would pick
+  // a box 1.14× wider.
   const auto second = dir / "second";
   const auto run2 = run_beadpack({"run", scene.string(), "--method", "ls", "--from", (first / "packing.dump").string(),
-                                  "--out", second.string(), "--quiet"});
+                                  "--set", "ls.initial_fraction=0.2", "--out", second.string(), "--quiet"});
   INFO(run2.err);
   REQUIRE(run2.exit_code == 0);
   const LammpsDump box2 = read_lammps_dump_frame(second / "packing.dump", {"A"});
@@ -81,6 +84,39 @@ TEST_CASE("a periodic ls run writes its box into packing.dump and continues in i
   const double phi2 = json_number(second / "run.json", "packing_fraction");
   REQUIRE(std::abs(phi2 - phi1) < 0.01);
   REQUIRE(read_text(second / "packing.csv").starts_with("id,species,x,y,z,r"));
+
+  // A dump whose box does not start at 0, with an atom a little past the upper face (LAMMPS
+  // wraps atoms only when it rebuilds its lists): shifted and folded into the box.
+  {
+    Packing moved = box1.packing;
+    for (auto& x : moved.x) x += Vec3::Constant(0.5);
+    moved.x[0].x() += side;  // one period on: the same sphere, outside the box as written
+    moved.container = Container::box(Vec3::Constant(side), {true, true, true});
+    std::string dump = packing_to_dump(moved);
+    // packing_to_dump writes the box as [0, side]: shift it to [0.5, 0.5 + side].
+    const auto at = dump.find("ITEM: BOX BOUNDS");
+    const auto atoms = dump.find("ITEM: ATOMS");
+    std::ostringstream bounds;
+    bounds.precision(17);
+    bounds << "ITEM: BOX BOUNDS pp pp pp\n";
+    for (int a = 0; a < 3; ++a) bounds << 0.5 << " " << 0.5 + box1.upper[a] << "\n";
+    dump = dump.substr(0, at) + bounds.str() + dump.substr(atoms);
+    write_text(dir / "shifted.dump", dump);
+    const auto shifted = dir / "shifted";
+    const auto run4 = run_beadpack({"run", scene.string(), "--method", "ls", "--from", (dir / "shifted.dump").string(),
+                                    "--out", shifted.string(), "--quiet"});
+    INFO(run4.err);
+    REQUIRE(run4.exit_code == 0);
+    const LammpsDump box4 = read_lammps_dump_frame(shifted / "packing.dump", {"A"});
+    REQUIRE(box4.lower == Vec3::Zero());
+    for (int a = 0; a < 3; ++a) REQUIRE(box4.upper[a] == Approx(box1.upper[a]).epsilon(1e-12));
+    for (const auto& x : box4.packing.x) {
+      for (int a = 0; a < 3; ++a) {
+        REQUIRE(x[a] >= 0.0);
+        REQUIRE(x[a] < box4.upper[a]);
+      }
+    }
+  }
 
   // The CSV of the same run has no box: its spheres lie outside the scene's, and the message
   // names the way out; nothing is written.

@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 #include <cstdint>
 #include <fstream>
+#include <sstream>
+#include <string>
 
 #include "core/LargeArray.hpp"
 
@@ -44,14 +46,40 @@ TEST_CASE("large arrays of 2 MiB and more start on a huge page and keep their va
   REQUIRE(LargeArrayAllocator<double>::block_bytes(10) == 10 * sizeof(double));
 }
 
-TEST_CASE("the huge-page advice is taken where the kernel offers it, refused when misaligned", "[core]") {
+namespace {
+// The VmFlags of the mapping that holds `address` (/proc/self/smaps), or "" when not found.
+std::string mapping_flags(const void* address) {
+  std::ifstream smaps("/proc/self/smaps");
+  const auto where = reinterpret_cast<std::uintptr_t>(address);
+  std::string line;
+  bool inside = false;
+  while (std::getline(smaps, line)) {
+    std::uintptr_t from = 0;
+    std::uintptr_t to = 0;
+    char dash = 0;
+    std::istringstream head(line);
+    if (head >> std::hex >> from >> dash >> to && dash == '-') {
+      inside = from <= where && where < to;
+    } else if (inside && line.starts_with("VmFlags:")) {
+      return line;
+    }
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("a large block is advised for huge pages", "[core]") {
   std::ifstream thp("/sys/kernel/mm/transparent_hugepage/enabled");
-  if (!thp) {
-    SUCCEED("no transparent huge pages on this system: the advice is a no-op");
+  if (!thp || !std::ifstream("/proc/self/smaps")) {
+    SUCCEED("no transparent huge pages or no /proc on this system: the advice is a no-op");
     return;
   }
-  LargeArray<char> block(2 * huge_page_bytes);
-  REQUIRE(advise_huge_pages(block.data(), 2 * huge_page_bytes));
+  // madvise(MADV_HUGEPAGE) marks the mapping "hg" whatever the THP mode, so this does not
+  // depend on the kernel's setting or on free memory.
+  LargeArray<char> block(3 * huge_page_bytes);
+  const std::string flags = mapping_flags(block.data());
+  INFO(flags);
+  REQUIRE(flags.find(" hg") != std::string::npos);
   // madvise needs a page-aligned start: a refusal must come back as false, not be ignored.
   REQUIRE_FALSE(advise_huge_pages(block.data() + 1, huge_page_bytes));
 }
