@@ -2,7 +2,6 @@
 // SPDX-License-Identifier: MIT
 #include <omp.h>
 
-#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -16,6 +15,7 @@
 #include "io/LammpsDump.hpp"
 #include "io/PackingCsv.hpp"
 #include "io/PackingFile.hpp"
+#include "neighbors/Domain.hpp"
 #include "scene/SceneFile.hpp"
 
 namespace beadpack::app {
@@ -69,16 +69,11 @@ Packing read_start_packing(const std::string& path, const Scene& scene) {
                            " m)");
         }
       }
+      start.container = Container::box(length, {true, true, true});
       // LAMMPS wraps atoms back into a periodic box only when it rebuilds its neighbour
       // lists, so a dump may hold atoms a little outside it: they are folded back.
-      for (Vec3& x : start.x) {
-        x -= frame.lower;
-        for (int a = 0; a < 3; ++a) {
-          x[a] -= length[a] * std::floor(x[a] / length[a]);
-          if (x[a] >= length[a]) x[a] = 0.0;  // −tiny folds to exactly L: the same point as 0
-        }
-      }
-      start.container = Container::box(length, {true, true, true});
+      const Domain cell = Domain::of(start.container);
+      for (Vec3& x : start.x) x = cell.wrap(x - frame.lower);
       return start;
     }
   } else {

@@ -67,7 +67,8 @@ TEST_CASE("a periodic ls run writes its box into packing.dump and continues in i
   REQUIRE(box1.packing.size() == 300);
 
   // Continued from the dump: the same box, the same spheres, and it jams where it was (both
-  // stop at p = 100: within 0.01 of φ, about the spread of repeated runs at N = 300). A
+  // stop at p = 100). Measured over seeds 2–6: the continued φ differs by at most 0.0021 and
+  // φ varies by 0.003 between seeds, so 0.005 allows 2× the largest difference seen. A
   // different initial fraction makes sure the box is the dump's: a fresh start would pick
   // a box 1.14× wider.
   const auto second = dir / "second";
@@ -82,7 +83,7 @@ TEST_CASE("a periodic ls run writes its box into packing.dump and continues in i
   REQUIRE(box2.packing.id == box1.packing.id);
   const double phi1 = json_number(first / "run.json", "packing_fraction");
   const double phi2 = json_number(second / "run.json", "packing_fraction");
-  REQUIRE(std::abs(phi2 - phi1) < 0.01);
+  REQUIRE(std::abs(phi2 - phi1) < 0.005);
   REQUIRE(read_text(second / "packing.csv").starts_with("id,species,x,y,z,r"));
 
   // A dump whose box does not start at 0, with an atom a little past the upper face (LAMMPS
