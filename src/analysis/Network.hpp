@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "analysis/Contacts.hpp"
-#include "geometry/Region.hpp"
 #include "core/Packing.hpp"
+#include "geometry/Region.hpp"
 
 namespace beadpack {
 

@@ -8,8 +8,8 @@
 
 #include <vector>
 
-#include "geometry/Region.hpp"
 #include "core/Packing.hpp"
+#include "geometry/Region.hpp"
 
 namespace beadpack {
 

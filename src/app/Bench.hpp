@@ -9,10 +9,10 @@ namespace beadpack::app {
 
 /// Options shared by every benchmark (`beadpack bench WHAT ...`).
 struct BenchOptions {
-  bool quick = false;          ///< smaller sizes, for a smoke run in CI
+  bool quick = false;  ///< smaller sizes, for a smoke run in CI
   bool quiet = false;
-  int threads = 1;             ///< OpenMP threads (1: the single-core figures the issues ask)
-  std::string out;             ///< also write the figures as JSON here (empty: no file)
+  int threads = 1;                  ///< OpenMP threads (1: the single-core figures the issues ask)
+  std::string out;                  ///< also write the figures as JSON here (empty: no file)
   std::vector<std::string> scenes;  ///< scene files to bench instead of the defaults
 };
 

@@ -86,7 +86,8 @@ double kernel_cost(const Scene& scene, const Packing& bed, double dt, const Vari
   dem::DemSolver solver(c);
   solver.reserve(bed.size());
   for (std::size_t i = 0; i < bed.size(); ++i) {
-    solver.add(bed.x[i], Vec3::Zero(), bed.r[i], scene.species[bed.species[i]].density, bed.species[i]);
+    solver.add(bed.x[i], Vec3::Zero(), bed.r[i], scene.species[bed.species[i]].density,
+               bed.species[i]);
   }
   solver.advance(10);  // first build and warm caches
   const Timer t;
@@ -105,7 +106,8 @@ int bench_dem(const BenchOptions& options) {
     scenes.push_back(quick_scene());
   } else {
     for (const char* name : {"paper-mono-18mm", "paper-mono-35mm", "paper-binary-35mm-25"}) {
-      const std::filesystem::path path = std::filesystem::path("experiments/scenes") / (std::string(name) + ".toml");
+      const std::filesystem::path path =
+          std::filesystem::path("experiments/scenes") / (std::string(name) + ".toml");
       if (!std::filesystem::exists(path)) {
         throw InputError("bench dem: " + path.string() +
                          " not found: run from the project folder or pass --scene FILE");
@@ -118,7 +120,8 @@ int bench_dem(const BenchOptions& options) {
   std::cout << std::left << std::setw(24) << "scene" << std::right << std::setw(8) << "beads"
             << std::setw(9) << "steps" << std::setw(10) << "dt_us" << std::setw(10) << "t_sim_s"
             << std::setw(9) << "wall_s" << std::setw(9) << "cpu_s" << std::setw(12) << "Mps/s_wall"
-            << std::setw(12) << "Mps/s_cpu" << std::setw(8) << "phi" << "\n";
+            << std::setw(12) << "Mps/s_cpu" << std::setw(8) << "phi"
+            << "\n";
   for (const Scene& scene : scenes) {
     auto progress = make_progress(options.quiet);
     const Timer t;

@@ -52,7 +52,8 @@ Scene periodic_scene(std::size_t count, bool binary) {
   s.name = binary ? "ls-bench-binary-1to3" : "ls-bench-mono";
   s.container = Container::box(Vec3(0.1, 0.1, 0.1), {true, true, true});
   if (binary) {
-    s.species = {{"L", 1660.0, SizeDistribution::fixed(3.0e-3)}, {"S", 1660.0, SizeDistribution::fixed(1.0e-3)}};
+    s.species = {{"L", 1660.0, SizeDistribution::fixed(3.0e-3)},
+                 {"S", 1660.0, SizeDistribution::fixed(1.0e-3)}};
     s.composition.volume_fractions = {0.75, 0.25};
   } else {
     s.species = {{"A", 1660.0, SizeDistribution::fixed(2.0e-3)}};
@@ -79,8 +80,9 @@ int bench_ls(const BenchOptions& options) {
   if (!options.scenes.empty()) {
     for (const auto& file : options.scenes) cases.push_back({file, load_scene(file)});
   } else {
-    const std::vector<std::size_t> sizes =
-        options.quick ? std::vector<std::size_t>{1000} : std::vector<std::size_t>{1000, 10000, 100000};
+    const std::vector<std::size_t> sizes = options.quick
+                                               ? std::vector<std::size_t>{1000}
+                                               : std::vector<std::size_t>{1000, 10000, 100000};
     for (bool binary : {false, true}) {
       for (std::size_t n : sizes) {
         cases.push_back({std::string(mixture_name(binary)) + " N=" + std::to_string(n),
@@ -98,14 +100,16 @@ int bench_ls(const BenchOptions& options) {
   std::cout << "ls: random start at phi 0.3 to jamming, growth rate " << LsSettings{}.growth_rate
             << ", 1 thread";
   if (options.scenes.empty() && !options.quick) {
-    std::cout << "; N >= " << capped_from << " stop at p = " << capped_pressure << " (bounded time)";
+    std::cout << "; N >= " << capped_from << " stop at p = " << capped_pressure
+              << " (bounded time)";
   }
   std::cout << "\n";
   std::cout << std::left << std::setw(24) << "case" << std::right << std::setw(11) << "collisions"
             << std::setw(9) << "wall s" << std::setw(9) << "cpu s" << std::setw(11) << "coll/s cpu"
             << std::setw(12) << "coll/s wall" << std::setw(8) << "phi" << std::setw(10) << "p"
             << std::setw(8) << "stop" << std::setw(8) << "ev/col" << std::setw(8) << "ren/col"
-            << std::setw(8) << "stl/col" << std::setw(7) << "nbrs" << std::setw(9) << "grid/Mc" << "\n";
+            << std::setw(8) << "stl/col" << std::setw(7) << "nbrs" << std::setw(9) << "grid/Mc"
+            << "\n";
   nlohmann::json out = nlohmann::json::array();
   SilentProgress progress;
   std::map<std::string, double> rate_of;  // collisions per CPU second by case name
@@ -114,24 +118,29 @@ int bench_ls(const BenchOptions& options) {
     const std::clock_t cpu0 = std::clock();
     const RunResult run = run_ls(c.scene, 1, progress);
     const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     const double collisions = figure(run.info, "collisions");
     const double events = figure(run.info, "events");
     const double renewals = figure(run.info, "neighbourhood_renewals");
     const double stale = figure(run.info, "stale_events");
     const FigureValue* by = run.info.find("stopped_by");
-    const std::string stopped = by && std::holds_alternative<std::string>(*by) ? std::get<std::string>(*by) : "?";
-    const std::string stop_short = stopped == "pressure"         ? (c.scene.ls.max_pressure < 1e12 ? "p cap" : "p")
+    const std::string stopped =
+        by && std::holds_alternative<std::string>(*by) ? std::get<std::string>(*by) : "?";
+    const std::string stop_short = stopped == "pressure"
+                                       ? (c.scene.ls.max_pressure < 1e12 ? "p cap" : "p")
                                    : stopped == "collision_rate" ? "rate"
                                                                  : stopped;
-    std::cout << std::left << std::setw(24) << c.name << std::right << std::setw(11) << std::setprecision(4)
-              << collisions << std::fixed << std::setprecision(2) << std::setw(9) << wall << std::setw(9) << cpu
-              << std::defaultfloat << std::setprecision(3) << std::setw(11) << collisions / cpu << std::setw(12)
-              << collisions / wall << std::setprecision(4) << std::setw(8) << run.info.packing_fraction
-              << std::setprecision(3) << std::setw(10) << figure(run.info, "final_pressure") << std::setw(8)
-              << stop_short << std::fixed << std::setprecision(3) << std::setw(8) << events / collisions
-              << std::setw(8) << renewals / collisions << std::setw(8) << stale / collisions
-              << std::setprecision(1) << std::setw(7) << figure(run.info, "mean_neighbours") << std::setw(9)
+    std::cout << std::left << std::setw(24) << c.name << std::right << std::setw(11)
+              << std::setprecision(4) << collisions << std::fixed << std::setprecision(2)
+              << std::setw(9) << wall << std::setw(9) << cpu << std::defaultfloat
+              << std::setprecision(3) << std::setw(11) << collisions / cpu << std::setw(12)
+              << collisions / wall << std::setprecision(4) << std::setw(8)
+              << run.info.packing_fraction << std::setprecision(3) << std::setw(10)
+              << figure(run.info, "final_pressure") << std::setw(8) << stop_short << std::fixed
+              << std::setprecision(3) << std::setw(8) << events / collisions << std::setw(8)
+              << renewals / collisions << std::setw(8) << stale / collisions << std::setprecision(1)
+              << std::setw(7) << figure(run.info, "mean_neighbours") << std::setw(9)
               << 1e6 * figure(run.info, "grid_rebuilds") / collisions << std::defaultfloat << "\n";
     rate_of[c.name] = collisions / cpu;
     out.push_back({{"case", c.name},
@@ -152,7 +161,8 @@ int bench_ls(const BenchOptions& options) {
                    {"max_pressure", c.scene.ls.max_pressure},
                    {"mean_neighbours", figure(run.info, "mean_neighbours")}});
   }
-  std::cout << "targets: >= 2.6e6 collisions/s mono, >= 1.3e6/s binary (one core); N=1e5 within 2x of N=1e3\n";
+  std::cout << "targets: >= 2.6e6 collisions/s mono, >= 1.3e6/s binary (one core); N=1e5 within 2x "
+               "of N=1e3\n";
   if (options.scenes.empty() && !options.quick) {
     // Both to p = 10^3 (the N = 10^5 cases cannot go further in bounded time): the same
     // part of the compression, so the ratio shows the cost of size alone.

@@ -46,26 +46,31 @@ Packing read_start_packing(const std::string& path, const Scene& scene) {
     std::string listed;
     for (const auto& species : scene.species) {
       species_names.push_back(species.name);
-      listed += (listed.empty() ? "" : ", ") + std::to_string(species_names.size()) + " = " + species.name;
+      listed += (listed.empty() ? "" : ", ") + std::to_string(species_names.size()) + " = " +
+                species.name;
     }
     LammpsDump frame;
     try {
       // Types are the scene's species in its order, as beadpack writes them (type = index + 1).
       frame = read_lammps_dump_frame(path, species_names);
     } catch (const InputError& e) {
-      throw InputError(std::string(e.what()) + " (--from reads dump type t as the scene's species t: " + listed + ")");
+      throw InputError(std::string(e.what()) +
+                       " (--from reads dump type t as the scene's species t: " + listed + ")");
     }
     start = std::move(frame.packing);
     if (periodic_ls && frame.periodic[0] && frame.periodic[1] && frame.periodic[2]) {
       if (frame.triclinic) {
-        throw InputError("--from " + path + ": the dump's box is triclinic; ls.boundary = periodic needs a rectangular box");
+        throw InputError(
+            "--from " + path +
+            ": the dump's box is triclinic; ls.boundary = periodic needs a rectangular box");
       }
       const Vec3 length = frame.upper - frame.lower;
       const double diameter = 2.0 * start.max_radius();
       for (int a = 0; a < 3; ++a) {
         if (!(length[a] > diameter)) {
-          throw InputError("--from " + path + ": the dump's periodic box is " + format_value(length[a]) +
-                           " m along " + "xyz"[a] + ", not wider than its largest sphere (" + format_value(diameter) +
+          throw InputError("--from " + path + ": the dump's periodic box is " +
+                           format_value(length[a]) + " m along " + "xyz"[a] +
+                           ", not wider than its largest sphere (" + format_value(diameter) +
                            " m)");
         }
       }
@@ -84,10 +89,11 @@ Packing read_start_packing(const std::string& path, const Scene& scene) {
     try {
       check_packing(start, "--from " + path);
     } catch (const InputError& e) {
-      throw InputError(std::string(e.what()) +
-                       "\n  (the start is placed in the scene's container; the box a periodic ls run "
-                       "picked is in the packing.dump it wrote, not in a CSV file: start from that "
-                       "packing.dump, or set container.size to the box)");
+      throw InputError(
+          std::string(e.what()) +
+          "\n  (the start is placed in the scene's container; the box a periodic ls run "
+          "picked is in the packing.dump it wrote, not in a CSV file: start from that "
+          "packing.dump, or set container.size to the box)");
     }
   }
   return start;
@@ -104,12 +110,14 @@ int run_command(const RunArgs& args) {
   RunOptions options;
   Packing start;
   if (!args.from.empty()) {
-    if (method != Method::Ls) throw InputError("--from " + args.from + ": only --method ls starts from a packing");
+    if (method != Method::Ls)
+      throw InputError("--from " + args.from + ": only --method ls starts from a packing");
     start = read_start_packing(args.from, scene);
     options.start = &start;
   }
-  const std::string out = args.out.empty() ? "runs/" + scene.name + "-" + args.method + "-" + std::to_string(args.seed)
-                                           : args.out;
+  const std::string out =
+      args.out.empty() ? "runs/" + scene.name + "-" + args.method + "-" + std::to_string(args.seed)
+                       : args.out;
   auto progress = make_progress(args.quiet);
   const RunOutcome outcome = run_and_analyze(scene, method, args.seed, *progress, out, options);
   if (!args.quiet) {
@@ -130,9 +138,13 @@ void add_run_command(CLI::App& cli, Action& chosen) {
   cmd->add_option("--seed", args->seed, "Seed of the run (one seed, sub-streams per purpose)");
   cmd->add_option("--out", args->out, "Output folder (default runs/<scene>-<method>-<seed>)");
   cmd->add_option("--set", args->overrides, "Override a scene key: section.key=value (repeatable)");
-  cmd->add_option("--resume", args->resume, "Continue an interrupted run from its checkpoint folder");
-  cmd->add_option("--from", args->from, "ls: start from this packing (CSV, or a LAMMPS dump, whose box a periodic run keeps) instead of at random");
-  cmd->add_option("--threads", args->threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 256));
+  cmd->add_option("--resume", args->resume,
+                  "Continue an interrupted run from its checkpoint folder");
+  cmd->add_option("--from", args->from,
+                  "ls: start from this packing (CSV, or a LAMMPS dump, whose box a periodic run "
+                  "keeps) instead of at random");
+  cmd->add_option("--threads", args->threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", args->quiet, "No progress or summary on stderr");
   cmd->callback([&chosen, args] { chosen = [args] { return run_command(*args); }; });
 }

@@ -20,7 +20,8 @@ RunOutcome run_and_analyze(const Scene& scene, Method method, std::uint64_t seed
   const Packing& packing = outcome.result.packing;
   // A packer that returns an invalid packing has failed, whatever it says of itself.
   if (const auto problems = packing_problems(packing); !problems.empty()) {
-    throw RunError(std::string(method_name(method)) + " produced an invalid packing: " + problems.front());
+    throw RunError(std::string(method_name(method)) +
+                   " produced an invalid packing: " + problems.front());
   }
   outcome.run = run_json(outcome.result.info, scene, seed, packing.size());
   outcome.report = analysis_report(packing, scene.analysis, seed);

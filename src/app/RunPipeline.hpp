@@ -18,7 +18,8 @@ struct RunOutcome {
 };
 
 /// Runs `method` on `scene` with `seed`, analyses the packing, and, when `out_dir` is not
-/// empty, writes packing.csv, packing.vtk, packing.dump, run.json and report.json into it (each atomically).
+/// empty, writes packing.csv, packing.vtk, packing.dump, run.json and report.json into it (each
+/// atomically).
 RunOutcome run_and_analyze(const Scene& scene, Method method, std::uint64_t seed,
                            Progress& progress, const std::filesystem::path& out_dir,
                            const RunOptions& options = {});

@@ -25,9 +25,11 @@ std::string short_number(double v) {
 std::string duration(double s) {
   char buffer[32];
   if (s >= 3600) {
-    std::snprintf(buffer, sizeof buffer, "%dh%02dm", static_cast<int>(s / 3600), static_cast<int>(s / 60) % 60);
+    std::snprintf(buffer, sizeof buffer, "%dh%02dm", static_cast<int>(s / 3600),
+                  static_cast<int>(s / 60) % 60);
   } else if (s >= 60) {
-    std::snprintf(buffer, sizeof buffer, "%dm%02ds", static_cast<int>(s / 60), static_cast<int>(s) % 60);
+    std::snprintf(buffer, sizeof buffer, "%dm%02ds", static_cast<int>(s / 60),
+                  static_cast<int>(s) % 60);
   } else {
     std::snprintf(buffer, sizeof buffer, "%.0fs", s);
   }

@@ -11,8 +11,9 @@
 
 int main(int argc, char** argv) {
   using namespace beadpack;
-  CLI::App cli{"beadpack: packs spheres three ways (dem, deposition, ls) on one scene and "
-               "measures every packing with one analysis."};
+  CLI::App cli{
+      "beadpack: packs spheres three ways (dem, deposition, ls) on one scene and "
+      "measures every packing with one analysis."};
   cli.name("beadpack");
   cli.require_subcommand(0, 1);
   cli.set_version_flag("--version", std::string("beadpack ") + std::string(version()) +

@@ -28,9 +28,7 @@ Vec3 Container::lower() const {
   return is_cylinder() ? Vec3(-radius(), -radius(), 0.0) : Vec3::Zero();
 }
 
-Vec3 Container::upper() const {
-  return is_cylinder() ? Vec3(radius(), radius(), height) : size;
-}
+Vec3 Container::upper() const { return is_cylinder() ? Vec3(radius(), radius(), height) : size; }
 
 double Container::cross_section() const {
   return is_cylinder() ? std::numbers::pi * radius() * radius() : size.x() * size.y();

@@ -15,9 +15,9 @@ struct Container {
   enum class Shape { Cylinder, Box };
 
   Shape shape = Shape::Cylinder;
-  double diameter = 0.0;  ///< cylinder inner diameter, m
-  double height = 0.0;    ///< cylinder: top of the insertion region, m
-  Vec3 size = Vec3::Zero();                          ///< box: lx, ly, lz, m
+  double diameter = 0.0;                              ///< cylinder inner diameter, m
+  double height = 0.0;                                ///< cylinder: top of the insertion region, m
+  Vec3 size = Vec3::Zero();                           ///< box: lx, ly, lz, m
   std::array<bool, 3> periodic{false, false, false};  ///< box: periodic along x, y, z
 
   static Container cylinder(double diameter, double height);

@@ -17,8 +17,9 @@ std::vector<std::string> packing_problems(const Packing& p) {
   const std::size_t n = p.x.size();
   if (p.r.size() != n || p.species.size() != n || p.id.size() != n) {
     problems.push_back("array lengths differ (x " + std::to_string(n) + ", r " +
-                       std::to_string(p.r.size()) + ", species " + std::to_string(p.species.size()) +
-                       ", id " + std::to_string(p.id.size()) + ")");
+                       std::to_string(p.r.size()) + ", species " +
+                       std::to_string(p.species.size()) + ", id " + std::to_string(p.id.size()) +
+                       ")");
     return problems;
   }
   const auto& c = p.container;
@@ -99,8 +100,9 @@ std::vector<Overlap> find_overlaps(const Packing& p, double tolerance_rel) {
   if (p.container.shape == Container::Shape::Box) {
     for (std::size_t axis = 0; axis < 3; ++axis) {
       if (p.container.periodic[axis]) {
-        wrap[axis] = std::max<std::int64_t>(1, static_cast<std::int64_t>(
-                                                   std::floor(p.container.size[static_cast<int>(axis)] / cell)));
+        wrap[axis] = std::max<std::int64_t>(
+            1,
+            static_cast<std::int64_t>(std::floor(p.container.size[static_cast<int>(axis)] / cell)));
       }
     }
   }
@@ -161,8 +163,8 @@ double max_overlap_rel(const Packing& packing) {
 double max_wall_overlap_rel(const Packing& packing) {
   double worst = 0.0;
   for (std::size_t i = 0; i < packing.size(); ++i) {
-    worst = std::max(worst, packing.container.wall_overlap(packing.x[i], packing.r[i]) /
-                                (2.0 * packing.r[i]));
+    worst = std::max(
+        worst, packing.container.wall_overlap(packing.x[i], packing.r[i]) / (2.0 * packing.r[i]));
   }
   return worst;
 }

@@ -14,8 +14,8 @@ namespace beadpack {
 struct Overlap {
   std::size_t i = 0;
   std::size_t j = 0;
-  double depth = 0.0;        ///< r_i + r_j − |x_i − x_j|, m
-  double relative = 0.0;     ///< depth over the smaller diameter
+  double depth = 0.0;     ///< r_i + r_j − |x_i − x_j|, m
+  double relative = 0.0;  ///< depth over the smaller diameter
 };
 
 /// Problems that make a packing unusable: a non-finite number, a radius ≤ 0, a centre outside

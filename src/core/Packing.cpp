@@ -21,8 +21,12 @@ void Packing::add(const Vec3& centre, double radius, std::uint16_t species_index
   species.push_back(species_index);
 }
 
-double Packing::max_radius() const { return r.empty() ? 0.0 : *std::max_element(r.begin(), r.end()); }
-double Packing::min_radius() const { return r.empty() ? 0.0 : *std::min_element(r.begin(), r.end()); }
+double Packing::max_radius() const {
+  return r.empty() ? 0.0 : *std::max_element(r.begin(), r.end());
+}
+double Packing::min_radius() const {
+  return r.empty() ? 0.0 : *std::min_element(r.begin(), r.end());
+}
 
 double Packing::solid_volume() const {
   double v = 0.0;

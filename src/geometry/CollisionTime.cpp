@@ -15,9 +15,10 @@ double plane_collision_time(double gap0, double w, double h) {
   return gap0 / closing;
 }
 
-double cylinder_wall_time(const Vec3& centre, const Vec3& velocity, double radius, double r0, double h) {
-  return inner_collision_time(Vec3(centre.x(), centre.y(), 0.0), Vec3(velocity.x(), velocity.y(), 0.0),
-                              radius - r0, h);
+double cylinder_wall_time(const Vec3& centre, const Vec3& velocity, double radius, double r0,
+                          double h) {
+  return inner_collision_time(Vec3(centre.x(), centre.y(), 0.0),
+                              Vec3(velocity.x(), velocity.y(), 0.0), radius - r0, h);
 }
 
 }  // namespace beadpack

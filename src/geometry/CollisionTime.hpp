@@ -14,10 +14,10 @@
 // speed); the functions only need consistent ones. The hot ones are inline: the ls event
 // loop calls them tens of times per collision.
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <algorithm>
 #include <limits>
 
 #include "core/Vec3.hpp"
@@ -90,6 +90,7 @@ double plane_collision_time(double gap0, double w, double h);
 /// Time until a growing sphere inside a cylinder of radius `radius` around the z axis meets
 /// the curved wall: `centre`, `velocity` of the sphere (their z parts are ignored), `r0` its
 /// radius now, `h` dr/dt. The 2-D root of |ρ + u t| = radius − r0 − h t.
-double cylinder_wall_time(const Vec3& centre, const Vec3& velocity, double radius, double r0, double h);
+double cylinder_wall_time(const Vec3& centre, const Vec3& velocity, double radius, double r0,
+                          double h);
 
 }  // namespace beadpack

@@ -33,8 +33,7 @@ double fill_height(const Packing& packing) {
   return sum / static_cast<double>(count);
 }
 
-Region sensor_region(const Packing& packing, const RegionInset& inset,
-                     double height) {
+Region sensor_region(const Packing& packing, const RegionInset& inset, double height) {
   const Container& c = packing.container;
   const double d = 2.0 * packing.max_radius();
   Region g;
@@ -72,8 +71,7 @@ double solid_volume_in(const Packing& packing, const Region& region) {
   return v;
 }
 
-PackingFractions compute_packing_fractions(const Packing& packing,
-                                           const RegionInset& inset) {
+PackingFractions compute_packing_fractions(const Packing& packing, const RegionInset& inset) {
   PackingFractions f;
   f.fill_height = fill_height(packing);
   const Container& c = packing.container;

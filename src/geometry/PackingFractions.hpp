@@ -32,8 +32,7 @@ double fill_height(const Packing& packing);
 /// from the fill height by `inset.top` largest-bead diameters. Periodic box axes are not
 /// inset (the whole period is measured), so a fully periodic box's sensor is the whole box.
 /// Throws InputError when the insets leave nothing.
-Region sensor_region(const Packing& packing, const RegionInset& inset,
-                     double fill_height);
+Region sensor_region(const Packing& packing, const RegionInset& inset, double fill_height);
 
 /// Exact solid volume of the packing inside `region`, m³ (closed-form sphere ∩ region volumes).
 double solid_volume_in(const Packing& packing, const Region& region);
@@ -47,7 +46,6 @@ struct PackingFractions {
   std::size_t sensor_particles = 0;  ///< centres inside the sensor
 };
 
-PackingFractions compute_packing_fractions(const Packing& packing,
-                                           const RegionInset& inset);
+PackingFractions compute_packing_fractions(const Packing& packing, const RegionInset& inset);
 
 }  // namespace beadpack

@@ -264,7 +264,8 @@ PackingFormat packing_format_of_file(const std::filesystem::path& path) {
 
 Packing read_packing_file(const std::filesystem::path& path,
                           const std::vector<std::string>& dump_type_names) {
-  if (packing_format_of_file(path) == PackingFormat::LammpsDump) return read_lammps_dump(path, dump_type_names);
+  if (packing_format_of_file(path) == PackingFormat::LammpsDump)
+    return read_lammps_dump(path, dump_type_names);
   return read_packing_csv(path);
 }
 

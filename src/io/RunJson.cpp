@@ -67,7 +67,8 @@ Scene scene_from_json(const nlohmann::json& scene_json, const std::string& origi
     if (value.is_array() && !value.empty() && value.front().is_object()) {
       for (const auto& element : value) {
         text += "[[" + key + "]]\n";
-        for (const auto& [k, v] : element.items()) text += nlohmann::json(k).dump() + " = " + toml_value(v, origin) + "\n";
+        for (const auto& [k, v] : element.items())
+          text += nlohmann::json(k).dump() + " = " + toml_value(v, origin) + "\n";
       }
     } else {
       text += nlohmann::json(key).dump() + " = " + toml_value(value, origin) + "\n";

@@ -20,7 +20,8 @@ CellGrid::CellGrid(const Domain& domain, double r_min, double r_max, double reac
     throw std::invalid_argument("CellGrid: need 0 < r_min <= r_max and reach >= 0");
   }
   std::size_t levels = 1;
-  while (levels < max_levels && r_max / std::pow(2.0, static_cast<double>(levels)) >= r_min) ++levels;
+  while (levels < max_levels && r_max / std::pow(2.0, static_cast<double>(levels)) >= r_min)
+    ++levels;
   const Vec3 length = domain.length();
   for (std::size_t l = 0; l < levels; ++l) {
     Level g;
@@ -39,7 +40,8 @@ CellGrid::CellGrid(const Domain& domain, double r_min, double r_max, double reac
       g.n[ua] = std::max(1, static_cast<int>(std::floor(length[a] / edge)));
       // Periodic axes need cells that tile the period exactly; closed axes keep the edge.
       const double e = m_domain.periodic[ua] ? length[a] / g.n[ua] : edge;
-      if (!m_domain.periodic[ua]) g.n[ua] = std::max(1, static_cast<int>(std::ceil(length[a] / edge)));
+      if (!m_domain.periodic[ua])
+        g.n[ua] = std::max(1, static_cast<int>(std::ceil(length[a] / edge)));
       g.inverse_edge[ua] = 1.0 / e;
       total *= static_cast<std::size_t>(g.n[ua]);
     }
@@ -82,7 +84,8 @@ std::size_t CellGrid::cell_of(const Level& g, const Vec3& x) const {
     c[ua] = i;
   }
   return (static_cast<std::size_t>(c[2]) * static_cast<std::size_t>(g.n[1]) +
-          static_cast<std::size_t>(c[1])) * static_cast<std::size_t>(g.n[0]) +
+          static_cast<std::size_t>(c[1])) *
+             static_cast<std::size_t>(g.n[0]) +
          static_cast<std::size_t>(c[0]);
 }
 

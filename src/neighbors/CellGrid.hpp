@@ -86,13 +86,14 @@ class CellGrid {
         const int ck = all[2] ? k : wrap(k, g.n[2], 2);
         for (int j = from[1]; j <= to[1]; ++j) {
           const int cj = all[1] ? j : wrap(j, g.n[1], 1);
-          const std::size_t row =
-              (static_cast<std::size_t>(ck) * static_cast<std::size_t>(g.n[1]) +
-               static_cast<std::size_t>(cj)) * static_cast<std::size_t>(g.n[0]);
+          const std::size_t row = (static_cast<std::size_t>(ck) * static_cast<std::size_t>(g.n[1]) +
+                                   static_cast<std::size_t>(cj)) *
+                                  static_cast<std::size_t>(g.n[0]);
           for (int i = from[0]; i <= to[0]; ++i) {
             const int ci = all[0] ? i : wrap(i, g.n[0], 0);
             const std::size_t cell = row + static_cast<std::size_t>(ci);
-            for (std::int32_t id = g.head[cell]; id >= 0; id = m_next[static_cast<std::size_t>(id)]) {
+            for (std::int32_t id = g.head[cell]; id >= 0;
+                 id = m_next[static_cast<std::size_t>(id)]) {
               visit(static_cast<std::uint32_t>(id));
             }
           }

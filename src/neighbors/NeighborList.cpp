@@ -13,7 +13,8 @@ NeighborBuilder::NeighborBuilder(const Domain& domain, double r_min, double r_ma
 void NeighborBuilder::build(std::span<const Vec3> x, std::span<const double> r,
                             NeighborList::Kind kind, NeighborList& out) {
   const std::size_t n = x.size();
-  if (r.size() != n) throw std::invalid_argument("NeighborBuilder::build: x and r differ in length");
+  if (r.size() != n)
+    throw std::invalid_argument("NeighborBuilder::build: x and r differ in length");
   m_grid.clear();
   for (std::size_t i = 0; i < n; ++i) m_grid.insert(static_cast<std::uint32_t>(i), x[i], r[i]);
 

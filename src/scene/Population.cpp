@@ -17,7 +17,8 @@ std::size_t planned_count(const Scene& scene, double phi_guess) {
   const double solid = phi_guess * scene.container.volume_below(*scene.composition.fill_height);
   double count = 0.0;
   for (std::size_t s = 0; s < scene.species.size(); ++s) {
-    count += solid * scene.composition.volume_fractions[s] / scene.species[s].diameter.mean_volume();
+    count +=
+        solid * scene.composition.volume_fractions[s] / scene.species[s].diameter.mean_volume();
   }
   return std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(count)));
 }

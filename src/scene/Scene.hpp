@@ -16,7 +16,7 @@ namespace beadpack {
 struct Composition {
   std::vector<double> volume_fractions;  ///< sums to 1
   std::optional<std::size_t> count;
-  std::optional<double> fill_height;     ///< m
+  std::optional<double> fill_height;  ///< m
   bool operator==(const Composition&) const = default;
 };
 
@@ -51,8 +51,8 @@ struct DemSettings {
 
 /// [deposition] settings.
 struct DepositionSettings {
-  int trials = 1;          ///< drops per sphere, the lowest rest kept
-  int max_rolls = 1000;    ///< roll steps before a sphere that found no rest is an error
+  int trials = 1;        ///< drops per sphere, the lowest rest kept
+  int max_rolls = 1000;  ///< roll steps before a sphere that found no rest is an error
   bool operator==(const DepositionSettings&) const = default;
 };
 
@@ -60,10 +60,10 @@ struct DepositionSettings {
 struct LsSettings {
   enum class Boundary { Container, Periodic };
   Boundary boundary = Boundary::Container;
-  double growth_rate = 1.0e-2;      ///< dimensionless (see packers/ls)
-  double max_pressure = 1.0e12;     ///< reduced pressure PV/(NkT) that ends the run
+  double growth_rate = 1.0e-2;        ///< dimensionless (see packers/ls)
+  double max_pressure = 1.0e12;       ///< reduced pressure PV/(NkT) that ends the run
   double max_collision_rate = 1.0e6;  ///< collisions per particle per unit time that ends it
-  double initial_fraction = 0.3;    ///< packing fraction of the random start
+  double initial_fraction = 0.3;      ///< packing fraction of the random start
   bool operator==(const LsSettings&) const = default;
 };
 
@@ -84,7 +84,7 @@ struct AnalysisSettings {
   Capillary capillary;
   std::optional<double> gap;  ///< m; when absent, gap = 2 r_c from `capillary`
   SensorInset sensor_inset;
-  int parking_trials = 20;    ///< random-sequential-adsorption trials for the parking number
+  int parking_trials = 20;  ///< random-sequential-adsorption trials for the parking number
 
   /// r_c = 2σ|cosθ|/P, m.
   double capillary_radius() const;

@@ -6,13 +6,14 @@
 // value and what is allowed.
 #include "scene/SceneFile.hpp"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numeric>
 #include <set>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "core/Errors.hpp"
 
@@ -133,12 +134,14 @@ class TableReader {
     std::vector<std::string> present;
     for (const auto& [k, v] : m_table) present.emplace_back(k.str());
     const std::string near = nearest(key, present);
-    return near.empty() || near == key ? "" : "; found unknown key " + qualified(near) + " (a typo?)";
+    return near.empty() || near == key ? ""
+                                       : "; found unknown key " + qualified(near) + " (a typo?)";
   }
 
   double required_number(const std::string& key, const char* rule) {
     const toml::node* node = find(key);
-    if (!node) fail(key, nullptr, "is missing (a number " + std::string(rule) + ")" + typo_hint(key));
+    if (!node)
+      fail(key, nullptr, "is missing (a number " + std::string(rule) + ")" + typo_hint(key));
     return number_node(key, *node, rule);
   }
 
@@ -149,10 +152,13 @@ class TableReader {
     } else if (auto i = node.as_integer()) {
       value = static_cast<double>(i->get());
     } else {
-      fail(key, &node, "is " + type_name(node) + " (" + describe(node) + "); expected a number " + rule);
+      fail(key, &node,
+           "is " + type_name(node) + " (" + describe(node) + "); expected a number " + rule);
     }
-    if (!std::isfinite(value)) fail(key, &node, "= " + describe(node) + " is not finite; allowed: " + rule);
-    if (!check_rule(value, rule)) fail(key, &node, "= " + describe(node) + " is out of range; allowed: " + rule);
+    if (!std::isfinite(value))
+      fail(key, &node, "= " + describe(node) + " is not finite; allowed: " + rule);
+    if (!check_rule(value, rule))
+      fail(key, &node, "= " + describe(node) + " is out of range; allowed: " + rule);
     return value;
   }
 
@@ -165,18 +171,20 @@ class TableReader {
 
   std::int64_t integer_node(const std::string& key, const toml::node& node, std::int64_t min,
                             std::int64_t max) const {
-    const std::string allowed = "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+    const std::string allowed =
+        "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
     std::int64_t value = 0;
     if (auto i = node.as_integer()) {
       value = i->get();
-    } else if (auto f = node.as_floating_point();
-               f && std::isfinite(f->get()) && f->get() == std::floor(f->get()) &&
-               std::abs(f->get()) < 9e15) {
+    } else if (auto f = node.as_floating_point(); f && std::isfinite(f->get()) &&
+                                                  f->get() == std::floor(f->get()) &&
+                                                  std::abs(f->get()) < 9e15) {
       value = static_cast<std::int64_t>(f->get());  // 5e3 is a fine way to write a count
     } else {
       fail(key, &node, "= " + describe(node) + " is " + type_name(node) + "; expected " + allowed);
     }
-    if (value < min || value > max) fail(key, &node, "= " + describe(node) + " is out of range; allowed: " + allowed);
+    if (value < min || value > max)
+      fail(key, &node, "= " + describe(node) + " is out of range; allowed: " + allowed);
     return value;
   }
 
@@ -184,23 +192,29 @@ class TableReader {
     const toml::node* node = find(key);
     if (!node) return fallback;
     if (auto b = node->as_boolean()) return b->get();
-    fail(key, node, "is " + type_name(*node) + " (" + describe(*node) + "); expected true or false");
+    fail(key, node,
+         "is " + type_name(*node) + " (" + describe(*node) + "); expected true or false");
   }
 
   std::string choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& allowed) {
     const toml::node* node = find(key);
     if (!node) {
-      if (fallback.empty()) fail(key, nullptr, "is missing; allowed: " + join(allowed) + typo_hint(key));
+      if (fallback.empty())
+        fail(key, nullptr, "is missing; allowed: " + join(allowed) + typo_hint(key));
       return fallback;
     }
     auto s = node->as_string();
-    if (!s) fail(key, node, "is " + type_name(*node) + " (" + describe(*node) + "); expected one of " + join(allowed));
+    if (!s)
+      fail(key, node,
+           "is " + type_name(*node) + " (" + describe(*node) + "); expected one of " +
+               join(allowed));
     const std::string value = s->get();
     if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
       const std::string hint = nearest(value, allowed);
-      fail(key, node, "= \"" + value + "\" is not allowed; allowed: " + join(allowed) +
-                          (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
+      fail(key, node,
+           "= \"" + value + "\" is not allowed; allowed: " + join(allowed) +
+               (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
     }
     return value;
   }
@@ -209,7 +223,8 @@ class TableReader {
     const toml::node* node = find(key);
     if (!node) return fallback;
     auto s = node->as_string();
-    if (!s) fail(key, node, "is " + type_name(*node) + " (" + describe(*node) + "); expected a string");
+    if (!s)
+      fail(key, node, "is " + type_name(*node) + " (" + describe(*node) + "); expected a string");
     return s->get();
   }
 
@@ -226,8 +241,10 @@ class TableReader {
       const std::string k(key.str());
       if (std::find(m_known.begin(), m_known.end(), k) != m_known.end()) continue;
       const std::string hint = nearest(k, m_known);
-      fail(k, &node, "unknown key" + (hint.empty() ? std::string() : " (did you mean \"" + qualified(hint) + "\"?)") +
-                         "; allowed here: " + join(m_known));
+      fail(k, &node,
+           "unknown key" +
+               (hint.empty() ? std::string() : " (did you mean \"" + qualified(hint) + "\"?)") +
+               "; allowed here: " + join(m_known));
     }
   }
 
@@ -260,7 +277,9 @@ class TableReader {
 
 SizeDistribution read_distribution(TableReader& parent, const std::string& key) {
   const toml::table* table = parent.table(key);
-  if (!table) parent.fail(key, nullptr, "is missing (a table like { distribution = \"fixed\", value = 2e-3 })");
+  if (!table)
+    parent.fail(key, nullptr,
+                "is missing (a table like { distribution = \"fixed\", value = 2e-3 })");
   TableReader t(*table, parent.qualified(key), parent.origin());
   const std::string kind = t.choice("distribution", "", {"fixed", "uniform", "normal"});
   SizeDistribution d;
@@ -274,11 +293,13 @@ SizeDistribution read_distribution(TableReader& parent, const std::string& key) 
   }
   t.finish();
   if (kind != "fixed" && !(d.min < d.max)) {
-    t.fail("min", table->get("min"), "= " + format_value(d.min) + " must be less than max = " + format_value(d.max));
+    t.fail("min", table->get("min"),
+           "= " + format_value(d.min) + " must be less than max = " + format_value(d.max));
   }
   if (kind == "normal" && (d.mean < d.min || d.mean > d.max)) {
-    t.fail("mean", table->get("mean"), "= " + format_value(d.mean) + " must lie in [min, max] = [" +
-                                           format_value(d.min) + ", " + format_value(d.max) + "]");
+    t.fail("mean", table->get("mean"),
+           "= " + format_value(d.mean) + " must lie in [min, max] = [" + format_value(d.min) +
+               ", " + format_value(d.max) + "]");
   }
   return d;
 }
@@ -290,17 +311,21 @@ Container read_container(TableReader& root) {
   const std::string shape = t.choice("shape", "", {"cylinder", "box"});
   Container c;
   if (shape == "cylinder") {
-    c = Container::cylinder(t.required_number("diameter", "> 0"), t.required_number("height", "> 0"));
+    c = Container::cylinder(t.required_number("diameter", "> 0"),
+                            t.required_number("height", "> 0"));
   } else {
     const toml::node* size = t.find("size");
     const auto* array = size ? size->as_array() : nullptr;
-    if (!array || array->size() != 3) t.fail("size", size, "must be an array of three lengths [lx, ly, lz] > 0");
+    if (!array || array->size() != 3)
+      t.fail("size", size, "must be an array of three lengths [lx, ly, lz] > 0");
     Vec3 s;
-    for (std::size_t a = 0; a < 3; ++a) s[static_cast<int>(a)] = t.number_node("size", *array->get(a), "> 0");
+    for (std::size_t a = 0; a < 3; ++a)
+      s[static_cast<int>(a)] = t.number_node("size", *array->get(a), "> 0");
     std::array<bool, 3> periodic{false, false, false};
     if (const toml::node* p = t.find("periodic")) {
       const auto* flags = p->as_array();
-      if (!flags || flags->size() != 3) t.fail("periodic", p, "must be an array of three booleans [px, py, pz]");
+      if (!flags || flags->size() != 3)
+        t.fail("periodic", p, "must be an array of three booleans [px, py, pz]");
       for (std::size_t a = 0; a < 3; ++a) {
         auto b = flags->get(a)->as_boolean();
         if (!b) t.fail("periodic", p, "must be an array of three booleans [px, py, pz]");
@@ -327,9 +352,12 @@ std::vector<Species> read_species(TableReader& root) {
     TableReader t(*table, path, root.origin());
     Species s;
     s.name = t.string("name", "");
-    if (s.name.empty()) t.fail("name", table->get("name"), "is missing or empty (a species needs a name, e.g. \"L\")");
+    if (s.name.empty())
+      t.fail("name", table->get("name"),
+             "is missing or empty (a species needs a name, e.g. \"L\")");
     for (const auto& other : species) {
-      if (other.name == s.name) t.fail("name", table->get("name"), "= \"" + s.name + "\" is defined twice");
+      if (other.name == s.name)
+        t.fail("name", table->get("name"), "= \"" + s.name + "\" is defined twice");
     }
     s.density = t.required_number("density", "> 0");
     s.diameter = read_distribution(t, "diameter");
@@ -349,7 +377,8 @@ Composition read_composition(TableReader& root, const std::vector<Species>& spec
   const toml::node* vf_node = t.find("volume_fractions");
   const toml::table* vf = vf_node ? vf_node->as_table() : nullptr;
   if (!vf) {
-    t.fail("volume_fractions", vf_node, "is missing or not a table; give e.g. { L = 0.75, S = 0.25 }");
+    t.fail("volume_fractions", vf_node,
+           "is missing or not a table; give e.g. { L = 0.75, S = 0.25 }");
   }
   std::vector<std::string> names;
   for (const auto& s : species) names.push_back(s.name);
@@ -359,8 +388,9 @@ Composition read_composition(TableReader& root, const std::vector<Species>& spec
     const auto it = std::find(names.begin(), names.end(), name);
     if (it == names.end()) {
       const std::string hint = nearest(name, names);
-      fractions.fail(name, &value, "names no defined species; defined: " + join(names) +
-                                       (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
+      fractions.fail(name, &value,
+                     "names no defined species; defined: " + join(names) +
+                         (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
     }
     c.volume_fractions[static_cast<std::size_t>(it - names.begin())] =
         fractions.number_node(name, value, "in [0, 1]");
@@ -406,8 +436,9 @@ Material read_material(const toml::table& table, const std::string& origin) {
   m.cohesion = t.number("cohesion", 0.0, ">= 0");
   if (m.cohesion != 0.0) {
     t.fail("cohesion", table.get("cohesion"),
-           "= " + format_value(m.cohesion) + ": cohesion is not modelled (beadpack models dry, "
-           "cohesionless beads, as the paper does); allowed: 0");
+           "= " + format_value(m.cohesion) +
+               ": cohesion is not modelled (beadpack models dry, "
+               "cohesionless beads, as the paper does); allowed: 0");
   }
   t.finish();
   return m;
@@ -479,8 +510,8 @@ AnalysisSettings read_analysis(const toml::table& table, const std::string& orig
 void check_scene(const Scene& s, const toml::table& root, const std::string& origin) {
   TableReader r(root, "", origin);
   const double largest = s.largest_diameter();
-  const double room = s.container.is_cylinder() ? s.container.diameter
-                                                : s.container.size.minCoeff();
+  const double room =
+      s.container.is_cylinder() ? s.container.diameter : s.container.size.minCoeff();
   if (largest >= room) {
     for (std::size_t k = 0; k < s.species.size(); ++k) {
       if (s.species[k].diameter.largest() >= room) {
@@ -491,15 +522,17 @@ void check_scene(const Scene& s, const toml::table& root, const std::string& ori
     }
   }
   if (s.container.top() <= largest) {
-    r.fail("container", nullptr, "is " + format_value(s.container.top()) +
-                                     " m high, not more than the largest bead (" + format_value(largest) + " m)");
+    r.fail("container", nullptr,
+           "is " + format_value(s.container.top()) + " m high, not more than the largest bead (" +
+               format_value(largest) + " m)");
   }
 }
 
 // ---------------------------------------------------------------------------------------
 // Overrides: `section.key=value`, the value read as TOML (bare words as strings).
 
-void apply_override(toml::table& root, const std::string& override_text, const std::string& origin) {
+void apply_override(toml::table& root, const std::string& override_text,
+                    const std::string& origin) {
   const auto eq = override_text.find('=');
   const std::string where = origin + ": --set " + override_text;
   if (eq == std::string::npos || eq == 0) {
@@ -530,7 +563,8 @@ void apply_override(toml::table& root, const std::string& override_text, const s
       toml::table* found = nullptr;
       for (auto& element : *next->as_array()) {
         auto* st = element.as_table();
-        if (st && st->get("name") && st->get("name")->value<std::string>() == path[k + 1]) found = st;
+        if (st && st->get("name") && st->get("name")->value<std::string>() == path[k + 1])
+          found = st;
       }
       if (!found) throw InputError(where + ": no species named '" + path[k + 1] + "'");
       table = found;
@@ -552,12 +586,13 @@ toml::table parse_toml(std::string_view text, const std::string& origin) {
   try {
     return toml::parse(text, origin);
   } catch (const toml::parse_error& e) {
-    throw InputError(origin + " (line " + std::to_string(e.source().begin.line) + "): " +
-                     std::string(e.description()));
+    throw InputError(origin + " (line " + std::to_string(e.source().begin.line) +
+                     "): " + std::string(e.description()));
   }
 }
 
-Scene scene_from_table(const toml::table& root, const std::string& origin, const std::string& default_name) {
+Scene scene_from_table(const toml::table& root, const std::string& origin,
+                       const std::string& default_name) {
   TableReader r(root, "", origin);
   Scene s;
   s.name = r.string("name", default_name);
@@ -595,11 +630,31 @@ struct Entry {
   std::vector<bool> flags;
 };
 
-Entry num(std::string k, double v) { Entry e(std::move(k), Entry::Kind::Number); e.number = v; return e; }
-Entry integer(std::string k, std::int64_t v) { Entry e(std::move(k), Entry::Kind::Integer); e.integer = v; return e; }
-Entry text(std::string k, std::string v) { Entry e(std::move(k), Entry::Kind::Text); e.text = std::move(v); return e; }
-Entry flag(std::string k, bool v) { Entry e(std::move(k), Entry::Kind::Flag); e.flag = v; return e; }
-Entry table(std::string k, Tree t) { Entry e(std::move(k), Entry::Kind::Table); e.table = std::move(t); return e; }
+Entry num(std::string k, double v) {
+  Entry e(std::move(k), Entry::Kind::Number);
+  e.number = v;
+  return e;
+}
+Entry integer(std::string k, std::int64_t v) {
+  Entry e(std::move(k), Entry::Kind::Integer);
+  e.integer = v;
+  return e;
+}
+Entry text(std::string k, std::string v) {
+  Entry e(std::move(k), Entry::Kind::Text);
+  e.text = std::move(v);
+  return e;
+}
+Entry flag(std::string k, bool v) {
+  Entry e(std::move(k), Entry::Kind::Flag);
+  e.flag = v;
+  return e;
+}
+Entry table(std::string k, Tree t) {
+  Entry e(std::move(k), Entry::Kind::Table);
+  e.table = std::move(t);
+  return e;
+}
 
 std::string number_text(double v) {
   std::string s = format_value(v);
@@ -647,11 +702,12 @@ Tree scene_tree(const Scene& s) {
         d = {text("distribution", "fixed"), num("value", sp.diameter.value)};
         break;
       case SizeDistribution::Kind::Uniform:
-        d = {text("distribution", "uniform"), num("min", sp.diameter.min), num("max", sp.diameter.max)};
+        d = {text("distribution", "uniform"), num("min", sp.diameter.min),
+             num("max", sp.diameter.max)};
         break;
       case SizeDistribution::Kind::Normal:
-        d = {text("distribution", "normal"), num("mean", sp.diameter.mean), num("sd", sp.diameter.sd),
-             num("min", sp.diameter.min), num("max", sp.diameter.max)};
+        d = {text("distribution", "normal"), num("mean", sp.diameter.mean),
+             num("sd", sp.diameter.sd), num("min", sp.diameter.min), num("max", sp.diameter.max)};
         break;
     }
     t.push_back(table("diameter", d));
@@ -664,33 +720,44 @@ Tree scene_tree(const Scene& s) {
     fractions.push_back(num(s.species[k].name, s.composition.volume_fractions[k]));
   }
   composition.push_back(table("volume_fractions", fractions));
-  if (s.composition.count) composition.push_back(integer("count", static_cast<std::int64_t>(*s.composition.count)));
-  if (s.composition.fill_height) composition.push_back(num("fill_height", *s.composition.fill_height));
+  if (s.composition.count)
+    composition.push_back(integer("count", static_cast<std::int64_t>(*s.composition.count)));
+  if (s.composition.fill_height)
+    composition.push_back(num("fill_height", *s.composition.fill_height));
   root.push_back(table("composition", composition));
   if (s.material) {
     const Material& m = *s.material;
-    root.push_back(table("material", {text("normal_model", m.normal_model == Material::NormalModel::Hertz ? "hertz" : "linear"),
-                                      num("youngs_modulus", m.youngs_modulus), num("poisson_ratio", m.poisson_ratio),
-                                      num("stiffness", m.stiffness), num("restitution", m.restitution),
-                                      num("friction", m.friction), num("wall_friction", m.wall_friction),
-                                      num("rolling_friction", m.rolling_friction), num("cohesion", m.cohesion)}));
+    root.push_back(table(
+        "material",
+        {text("normal_model", m.normal_model == Material::NormalModel::Hertz ? "hertz" : "linear"),
+         num("youngs_modulus", m.youngs_modulus), num("poisson_ratio", m.poisson_ratio),
+         num("stiffness", m.stiffness), num("restitution", m.restitution),
+         num("friction", m.friction), num("wall_friction", m.wall_friction),
+         num("rolling_friction", m.rolling_friction), num("cohesion", m.cohesion)}));
   }
   const DemSettings& d = s.dem;
-  root.push_back(table("dem", {num("dt_factor", d.dt_factor), num("settle_speed", d.settle_speed),
-                               num("max_time", d.max_time), flag("allow_unstable", d.allow_unstable),
-                               num("insert_speed", d.insert_speed), num("insert_speed_spread", d.insert_speed_spread),
-                               num("skin", d.skin), num("settle_window", d.settle_window), num("gravity", d.gravity)}));
-  root.push_back(table("deposition", {integer("trials", s.deposition.trials), integer("max_rolls", s.deposition.max_rolls)}));
-  root.push_back(table("ls", {text("boundary", s.ls.boundary == LsSettings::Boundary::Container ? "container" : "periodic"),
-                              num("growth_rate", s.ls.growth_rate), num("max_pressure", s.ls.max_pressure),
-                              num("max_collision_rate", s.ls.max_collision_rate),
-                              num("initial_fraction", s.ls.initial_fraction)}));
+  root.push_back(table(
+      "dem",
+      {num("dt_factor", d.dt_factor), num("settle_speed", d.settle_speed),
+       num("max_time", d.max_time), flag("allow_unstable", d.allow_unstable),
+       num("insert_speed", d.insert_speed), num("insert_speed_spread", d.insert_speed_spread),
+       num("skin", d.skin), num("settle_window", d.settle_window), num("gravity", d.gravity)}));
+  root.push_back(table("deposition", {integer("trials", s.deposition.trials),
+                                      integer("max_rolls", s.deposition.max_rolls)}));
+  root.push_back(
+      table("ls", {text("boundary", s.ls.boundary == LsSettings::Boundary::Container ? "container"
+                                                                                     : "periodic"),
+                   num("growth_rate", s.ls.growth_rate), num("max_pressure", s.ls.max_pressure),
+                   num("max_collision_rate", s.ls.max_collision_rate),
+                   num("initial_fraction", s.ls.initial_fraction)}));
   const AnalysisSettings& a = s.analysis;
   Tree analysis{table("capillary", {num("surface_tension", a.capillary.surface_tension),
-                                    num("contact_angle", a.capillary.contact_angle), num("pressure", a.capillary.pressure)})};
+                                    num("contact_angle", a.capillary.contact_angle),
+                                    num("pressure", a.capillary.pressure)})};
   if (a.gap) analysis.push_back(num("gap", *a.gap));
-  analysis.push_back(table("sensor_inset", {num("wall", a.sensor_inset.wall), num("base", a.sensor_inset.base),
-                                            num("top", a.sensor_inset.top)}));
+  analysis.push_back(
+      table("sensor_inset", {num("wall", a.sensor_inset.wall), num("base", a.sensor_inset.base),
+                             num("top", a.sensor_inset.top)}));
   analysis.push_back(integer("parking_trials", a.parking_trials));
   root.push_back(table("analysis", analysis));
   return root;
@@ -720,12 +787,14 @@ std::string inline_value(const Entry& e) {
       return e.flag ? "true" : "false";
     case Entry::Kind::NumberArray: {
       std::string out = "[";
-      for (std::size_t k = 0; k < e.numbers.size(); ++k) out += (k ? ", " : "") + number_text(e.numbers[k]);
+      for (std::size_t k = 0; k < e.numbers.size(); ++k)
+        out += (k ? ", " : "") + number_text(e.numbers[k]);
       return out + "]";
     }
     case Entry::Kind::FlagArray: {
       std::string out = "[";
-      for (std::size_t k = 0; k < e.flags.size(); ++k) out += std::string(k ? ", " : "") + (e.flags[k] ? "true" : "false");
+      for (std::size_t k = 0; k < e.flags.size(); ++k)
+        out += std::string(k ? ", " : "") + (e.flags[k] ? "true" : "false");
       return out + "]";
     }
     case Entry::Kind::Table:
@@ -756,7 +825,9 @@ void emit_toml_table(const Tree& t, const std::string& header, std::string& out)
     for (const auto& element : e.tables) {
       out += "\n[[" + e.key + "]]\n";
       for (const auto& f : element) {
-        out += f.key + " = " + (f.kind == Entry::Kind::Table ? inline_table(f.table, false) : inline_value(f)) + "\n";
+        out += f.key + " = " +
+               (f.kind == Entry::Kind::Table ? inline_table(f.table, false) : inline_value(f)) +
+               "\n";
       }
     }
   }
@@ -771,7 +842,8 @@ std::string emit_json(const Tree& t) {
       out += emit_json(e.table);
     } else if (e.kind == Entry::Kind::TableArray) {
       out += "[";
-      for (std::size_t j = 0; j < e.tables.size(); ++j) out += (j ? ", " : "") + emit_json(e.tables[j]);
+      for (std::size_t j = 0; j < e.tables.size(); ++j)
+        out += (j ? ", " : "") + emit_json(e.tables[j]);
       out += "]";
     } else {
       out += inline_value(e);
@@ -787,7 +859,8 @@ Scene parse_scene(std::string_view text, const std::string& origin,
   toml::table root = parse_toml(text, origin);
   for (const auto& o : overrides) apply_override(root, o, origin);
   std::string stem = origin;
-  if (const auto slash = stem.find_last_of('/'); slash != std::string::npos) stem = stem.substr(slash + 1);
+  if (const auto slash = stem.find_last_of('/'); slash != std::string::npos)
+    stem = stem.substr(slash + 1);
   if (const auto dot = stem.rfind(".toml"); dot != std::string::npos) stem = stem.substr(0, dot);
   return scene_from_table(root, origin, stem);
 }

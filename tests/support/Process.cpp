@@ -2,8 +2,6 @@
 // SPDX-License-Identifier: MIT
 #include "support/Process.hpp"
 
-#include "support/Files.hpp"
-
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "support/Files.hpp"
 
 namespace beadpack::test {
 

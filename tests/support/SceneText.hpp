@@ -19,8 +19,9 @@ inline constexpr const char* paper_small_diameter =
 /// the paper's two NaCl species (1660 kg/m³): "L", 2.0–2.5 mm (normal, mean 2.25 mm, sd
 /// 0.11 mm), then "S" with the diameter `small_diameter` (a TOML inline table). One key a
 /// line, starting with a newline; the caller adds [composition] and the rest.
-inline std::string paper_binary_scene_opening(const std::string& name, double diameter, double height,
-                                              const std::string& small_diameter = paper_small_diameter) {
+inline std::string paper_binary_scene_opening(
+    const std::string& name, double diameter, double height,
+    const std::string& small_diameter = paper_small_diameter) {
   std::ostringstream s;  // default formatting: 0.035 is written "0.035"
   s << "\nname = \"" << name << "\"\n"
     << "[container]\n"
@@ -30,7 +31,8 @@ inline std::string paper_binary_scene_opening(const std::string& name, double di
     << "[[species]]\n"
     << "name = \"L\"\n"
     << "density = 1660.0\n"
-    << "diameter = { distribution = \"normal\", mean = 2.25e-3, sd = 0.11e-3, min = 2.0e-3, max = 2.5e-3 }\n"
+    << "diameter = { distribution = \"normal\", mean = 2.25e-3, sd = 0.11e-3, min = 2.0e-3, max = "
+       "2.5e-3 }\n"
     << "[[species]]\n"
     << "name = \"S\"\n"
     << "density = 1660.0\n"

@@ -30,11 +30,10 @@
 // The forces are evaluated with the contact normal n pointing from particle i to the other
 // body; "on i" means the force acting on particle i.
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
-
-#include <Eigen/Geometry>
 
 #include "core/Vec3.hpp"
 #include "packers/dem/Lanes.hpp"
@@ -53,10 +52,10 @@ namespace beadpack::dem {
 
 /// Contact state shared by the laws: overlap and the effective mass and radius of the pair.
 struct ContactGeometry {
-  double overlap;        ///< δ > 0, m
-  double overlap_rate;   ///< δ̇ (> 0 approaching), m/s
-  double m_eff;          ///< m* = m_i m_j / (m_i + m_j) (m for a wall), kg
-  double r_eff;          ///< R* = r_i r_j / (r_i + r_j) (r for a wall), m
+  double overlap;       ///< δ > 0, m
+  double overlap_rate;  ///< δ̇ (> 0 approaching), m/s
+  double m_eff;         ///< m* = m_i m_j / (m_i + m_j) (m for a wall), kg
+  double r_eff;         ///< R* = r_i r_j / (r_i + r_j) (r for a wall), m
 };
 
 /// What a normal law returns: the force magnitude (repulsive > 0) and the tangential spring
@@ -64,9 +63,9 @@ struct ContactGeometry {
 /// a lane vector of several).
 template <class T>
 struct NormalResultOf {
-  T force;     ///< N, along −n on i; may be slightly negative at the end of a damped contact
-  T k_t;       ///< N/m
-  T gamma_t;   ///< N s/m
+  T force;    ///< N, along −n on i; may be slightly negative at the end of a damped contact
+  T k_t;      ///< N/m
+  T gamma_t;  ///< N s/m
 };
 using NormalResult = NormalResultOf<double>;
 
@@ -75,9 +74,9 @@ using NormalResult = NormalResultOf<double>;
 /// for them (T: one contact's double or a lane vector of several).
 template <class T>
 struct PairConstantsOf {
-  T r_eff;            ///< R*, m
-  T stiffness;        ///< Hertz K = 4/3 Y* √R* (N/m^{3/2}); linear k_n (N/m)
-  T damping;          ///< Hertz η √(m* K) (N s/m^{5/4}); linear 2ξ √(k_n m*) (N s/m)
+  T r_eff;      ///< R*, m
+  T stiffness;  ///< Hertz K = 4/3 Y* √R* (N/m^{3/2}); linear k_n (N/m)
+  T damping;    ///< Hertz η √(m* K) (N s/m^{5/4}); linear 2ξ √(k_n m*) (N s/m)
   /// dt (1/I_i + 1/I_j): the change of the relative spin per unit torque in one step
   /// (set by the solver; 0 from the normal laws), 1/(N m)
   T spin_step{};
@@ -88,9 +87,9 @@ using PairConstants = PairConstantsOf<double>;
 /// Hertz normal law with speed-independent restitution.
 struct HertzNormal {
   struct Params {
-    double y_eff;       ///< Y* = E / (2 (1 − ν²)) for two bodies of one material, Pa
-    double g_eff;       ///< G* = E / (4 (2 − ν)(1 + ν)), Pa
-    double eta;         ///< dimensionless damping giving the restitution (hertz_damping_for)
+    double y_eff;  ///< Y* = E / (2 (1 − ν²)) for two bodies of one material, Pa
+    double g_eff;  ///< G* = E / (4 (2 − ν)(1 + ν)), Pa
+    double eta;    ///< dimensionless damping giving the restitution (hertz_damping_for)
     /// √(k_t / (3/2 k_n)) = √(4 G*/Y*): the tangential dashpot over the normal one, for the
     /// same damping ratio (γ ∝ √(m k), 3/2 k_n being the normal spring's tangent stiffness).
     double tangential_damping_ratio;
@@ -109,7 +108,8 @@ struct HertzNormal {
 
   /// The force at overlap δ (m) and rate δ̇ (m/s) of a pair with constants `c`.
   template <class T>
-  BEADPACK_HOT_INLINE NormalResultOf<T> evaluate(const PairConstantsOf<T>& c, std::type_identity_t<T> overlap,
+  BEADPACK_HOT_INLINE NormalResultOf<T> evaluate(const PairConstantsOf<T>& c,
+                                                 std::type_identity_t<T> overlap,
                                                  std::type_identity_t<T> rate) const {
     const T root = lanes::sqrt_of(overlap);
     const T k_n = c.stiffness * root;  // secant stiffness K √δ, N/m
@@ -126,8 +126,8 @@ struct HertzNormal {
 /// Linear spring–dashpot normal law.
 struct LinearNormal {
   struct Params {
-    double k_n;   ///< N/m
-    double xi;    ///< damping ratio ξ from the restitution
+    double k_n;  ///< N/m
+    double xi;   ///< damping ratio ξ from the restitution
   };
   Params p;
 
@@ -141,7 +141,8 @@ struct LinearNormal {
 
   /// The force at overlap δ (m) and rate δ̇ (m/s) of a pair with constants `c`.
   template <class T>
-  BEADPACK_HOT_INLINE NormalResultOf<T> evaluate(const PairConstantsOf<T>& c, std::type_identity_t<T> overlap,
+  BEADPACK_HOT_INLINE NormalResultOf<T> evaluate(const PairConstantsOf<T>& c,
+                                                 std::type_identity_t<T> overlap,
                                                  std::type_identity_t<T> rate) const {
     return {c.stiffness * overlap + c.damping * rate, kt_ratio * c.stiffness,
             c.damping * std::sqrt(kt_ratio)};
@@ -165,7 +166,8 @@ struct TangentialSpring {
   BEADPACK_HOT_INLINE V3 evaluate(V3& shear, const std::type_identity_t<V3>& n,
                                   const std::type_identity_t<V3>& v_t, const NormalResultOf<T>& nr,
                                   double dt) const {
-    static_assert(std::is_same_v<V3, lanes::Vec3Of<T>>, "shear and the normal result of one number type");
+    static_assert(std::is_same_v<V3, lanes::Vec3Of<T>>,
+                  "shear and the normal result of one number type");
     // Rotate the stored spring into the current tangent plane, keeping its length, so that a
     // rotating contact carries its history (LIGGGHTS tangential_history does the same).
     const T along = n.dot(shear);
@@ -187,7 +189,8 @@ struct TangentialSpring {
     const auto sliding = f2 > limit * limit;
     // Sliding: the force sits on the Coulomb cone and the spring is reset to what gives it,
     // so that the next step starts from the slider's force (LAMMPS gran/hertz/history).
-    f = lanes::scaled_where(sliding, f, [&]() BEADPACK_LANE_LAMBDA -> T { return limit / lanes::sqrt_of(f2); });
+    f = lanes::scaled_where(sliding, f,
+                            [&]() BEADPACK_LANE_LAMBDA -> T { return limit / lanes::sqrt_of(f2); });
     shear = lanes::choose(
         sliding,
         [&]() BEADPACK_LANE_LAMBDA -> V3 {
@@ -207,8 +210,8 @@ struct RollingModelA {
 
   /// Torque on i (N m); the other body gets its negative. `w_rel` = ω_i − ω_j (rad/s);
   /// `inv_inertia_sum` = 1/I_i + 1/I_j (1/(kg m²), 1/I_i for a wall).
-  BEADPACK_HOT_INLINE Vec3 evaluate(const Vec3& n, const Vec3& w_rel, double r_eff, double normal_force,
-                double inv_inertia_sum, double dt) const {
+  BEADPACK_HOT_INLINE Vec3 evaluate(const Vec3& n, const Vec3& w_rel, double r_eff,
+                                    double normal_force, double inv_inertia_sum, double dt) const {
     const double spin_step = dt * inv_inertia_sum;
     return evaluate_stepped(n, w_rel, r_eff, normal_force, spin_step, 1.0 / spin_step);
   }

@@ -7,14 +7,13 @@
 // doi:10.1016/S0032-5910(01)00520-4, half-step leap-frog, zoning + neighbour lists).
 #include "packers/dem/Dem.hpp"
 
-#include "geometry/PackingFractions.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
 
 #include "core/Errors.hpp"
+#include "geometry/PackingFractions.hpp"
 #include "packers/dem/DemModel.hpp"
 #include "packers/dem/DemSolver.hpp"
 #include "packers/dem/Insertion.hpp"
@@ -56,7 +55,8 @@ RunResult run_dem(const Scene& scene, std::uint64_t seed, Progress& progress) {
   const dem::TimeStep ts = dem::derive_time_step(scene, model);
   const std::size_t count = planned_count(scene);
   const Population population = draw_population(scene, seed, count);
-  const auto [d_lo, d_hi] = std::minmax_element(population.diameter.begin(), population.diameter.end());
+  const auto [d_lo, d_hi] =
+      std::minmax_element(population.diameter.begin(), population.diameter.end());
 
   dem::SolverConfig config;
   config.model = model;
@@ -128,8 +128,8 @@ RunResult run_dem(const Scene& scene, std::uint64_t seed, Progress& progress) {
       throw RunError("dem: not settled after dem.max_time = " + format_value(settings.max_time) +
                      " s of simulated time (" + std::to_string(state.insertion.next) + " of " +
                      std::to_string(count) + " beads in, max speed " +
-                     format_value(figures.max_speed) + " m/s, dem.settle_speed = " +
-                     format_value(settings.settle_speed) + " m/s)");
+                     format_value(figures.max_speed) +
+                     " m/s, dem.settle_speed = " + format_value(settings.settle_speed) + " m/s)");
     }
     if (std::chrono::duration<double>(Clock::now() - last_report).count() >= 0.25) {
       last_report = Clock::now();

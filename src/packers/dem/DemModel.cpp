@@ -58,16 +58,17 @@ double stable_dt_factor(const ContactModel& model) {
   double kt_over_kn = 2.0 / 7.0;
   double duration = std::numbers::pi / std::sqrt(1.0 - xi * xi);
   if (model.normal == Material::NormalModel::Hertz) {
-    const double peak = std::pow(1.25, 0.4);           // undamped peak overlap
-    omega_normal = std::sqrt(1.5 * std::sqrt(peak));   // tangent stiffness 3/2 K δ^{1/2}
+    const double peak = std::pow(1.25, 0.4);          // undamped peak overlap
+    omega_normal = std::sqrt(1.5 * std::sqrt(peak));  // tangent stiffness 3/2 K δ^{1/2}
     const double nu = model.poisson_ratio;
-    kt_over_kn = 2.0 * (1.0 - nu) / (2.0 - nu);        // Mindlin 8G*a over 2Y*a
+    kt_over_kn = 2.0 * (1.0 - nu) / (2.0 - nu);  // Mindlin 8G*a over 2Y*a
     duration = hertz_impact(model.hertz.eta).duration;
   }
   // Tangential slip moves the bead and spins it: effective mass 2/7 m for a solid sphere.
   const double omega_tangential = omega_normal * std::sqrt(3.5 * kt_over_kn);
   const double omega_max =
-      std::sqrt(2.0) * (model.tangential() ? std::max(omega_normal, omega_tangential) : omega_normal);
+      std::sqrt(2.0) *
+      (model.tangential() ? std::max(omega_normal, omega_tangential) : omega_normal);
   return damped_bound / (omega_max * duration);
 }
 
@@ -112,9 +113,10 @@ TimeStep derive_time_step(const Scene& scene, const ContactModel& model) {
 
 void check_scene_for_dem(const Scene& scene) {
   if (!scene.material) {
-    throw InputError("method dem needs a [material] table (normal_model, youngs_modulus or "
-                     "stiffness, restitution, friction, ...): scene '" + scene.name +
-                     "' has none");
+    throw InputError(
+        "method dem needs a [material] table (normal_model, youngs_modulus or "
+        "stiffness, restitution, friction, ...): scene '" +
+        scene.name + "' has none");
   }
   if (scene.material->cohesion != 0.0) {
     throw InputError("material.cohesion = " + format_value(scene.material->cohesion) +

@@ -6,14 +6,14 @@
 // Cundall & Strack 1979 (doi:10.1680/geot.1979.29.1.47).
 #include "packers/dem/DemSolver.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <numbers>
 #include <stdexcept>
 #include <utility>
-
-#include <omp.h>
 
 #include "core/Cpu.hpp"
 #include "packers/dem/ContactLaws.hpp"
@@ -111,12 +111,19 @@ struct Kernel {
       const D ri = lanes::load<L>([&](int l) BEADPACK_LANE_LAMBDA { return r[c[l].i]; });
       const D rj = lanes::load<L>([&](int l) BEADPACK_LANE_LAMBDA { return r[c[l].j]; });
       const D rsum = ri + rj;
-      const D dist = lanes::sqrt_of(lanes::load<L>([&](int l) BEADPACK_LANE_LAMBDA { return c[l].dist2; }));
-      const V3 nrm = lanes::load3<L>([&](int l) BEADPACK_LANE_LAMBDA -> const Vec3& { return c[l].d; }) * D(1.0 / dist);
-      const V3 wi = lanes::load3<L>([&](int l) BEADPACK_LANE_LAMBDA -> const Vec3& { return w[c[l].i]; });
-      const V3 wj = lanes::load3<L>([&](int l) BEADPACK_LANE_LAMBDA -> const Vec3& { return w[c[l].j]; });
-      const V3 vi = lanes::load3<L>([&](int l) BEADPACK_LANE_LAMBDA -> const Vec3& { return v[c[l].i]; });
-      const V3 vj = lanes::load3<L>([&](int l) BEADPACK_LANE_LAMBDA -> const Vec3& { return v[c[l].j]; });
+      const D dist =
+          lanes::sqrt_of(lanes::load<L>([&](int l) BEADPACK_LANE_LAMBDA { return c[l].dist2; }));
+      const V3 nrm =
+          lanes::load3<L>([&](int l) BEADPACK_LANE_LAMBDA -> const Vec3& { return c[l].d; }) *
+          D(1.0 / dist);
+      const V3 wi =
+          lanes::load3<L>([&](int l) BEADPACK_LANE_LAMBDA -> const Vec3& { return w[c[l].i]; });
+      const V3 wj =
+          lanes::load3<L>([&](int l) BEADPACK_LANE_LAMBDA -> const Vec3& { return w[c[l].j]; });
+      const V3 vi =
+          lanes::load3<L>([&](int l) BEADPACK_LANE_LAMBDA -> const Vec3& { return v[c[l].i]; });
+      const V3 vj =
+          lanes::load3<L>([&](int l) BEADPACK_LANE_LAMBDA -> const Vec3& { return v[c[l].j]; });
       const V3 v_rel = V3(vi - vj) + V3(wi * ri + wj * rj).cross(nrm);
       const D rate = v_rel.dot(nrm);
       // Each constant is gathered where a law first needs it: gathered all at once, the
@@ -128,18 +135,21 @@ struct Kernel {
       V3 f = nrm * D(-nr.force);
       if constexpr (Tangential) {
         const V3 v_t = v_rel - nrm * rate;
-        V3 sh = lanes::load3<L>([&](int l) BEADPACK_LANE_LAMBDA -> const Vec3& { return shear[c[l].p]; });
+        V3 sh = lanes::load3<L>([&](int l)
+                                    BEADPACK_LANE_LAMBDA -> const Vec3& { return shear[c[l].p]; });
         const V3 ft = tangential.evaluate(sh, nrm, v_t, nr, dt);
         lanes::store3<L>(sh, [&](int l) BEADPACK_LANE_LAMBDA -> Vec3& { return shear[c[l].p]; });
         f = f + ft;
-        lanes::store3<L>(nrm.cross(ft), [&](int l) BEADPACK_LANE_LAMBDA -> Vec3& { return o[l]->cross; });
+        lanes::store3<L>(nrm.cross(ft),
+                         [&](int l) BEADPACK_LANE_LAMBDA -> Vec3& { return o[l]->cross; });
       }
       if constexpr (Rolling) {
         k.r_eff = constant(&PairConstants::r_eff);
         k.spin_step = constant(&PairConstants::spin_step);
         k.inv_spin_step = constant(&PairConstants::inv_spin_step);
-        lanes::store3<L>(rolling.evaluate_stepped(nrm, wi - wj, k.r_eff, nr.force, k.spin_step, k.inv_spin_step),
-                         [&](int l) BEADPACK_LANE_LAMBDA -> Vec3& { return o[l]->roll; });
+        lanes::store3<L>(
+            rolling.evaluate_stepped(nrm, wi - wj, k.r_eff, nr.force, k.spin_step, k.inv_spin_step),
+            [&](int l) BEADPACK_LANE_LAMBDA -> Vec3& { return o[l]->roll; });
       }
       lanes::store3<L>(f, [&](int l) BEADPACK_LANE_LAMBDA -> Vec3& { return o[l]->force; });
     }
@@ -147,7 +157,8 @@ struct Kernel {
     // Contacts c[0, m) into slot(k): L::width at a time, the rest two at a time and one
     // (`lanes` = 1: all one at a time).
     template <class L, class Slot>
-    BEADPACK_LANE_INLINE void evaluate_all(const Candidate* c, std::size_t m, int lanes, Slot&& slot) const {
+    BEADPACK_LANE_INLINE void evaluate_all(const Candidate* c, std::size_t m, int lanes,
+                                           Slot&& slot) const {
       std::size_t k = 0;
       if (lanes > 1) {
         if constexpr (L::width > 2) {
@@ -173,21 +184,24 @@ struct Kernel {
   // lanes of L. Called once per batch through a pointer chosen at the start of a step: the
   // AVX2 version where the CPU has it.
   template <class L>
-  BEADPACK_LANE_INLINE static void evaluate_batch(const PairKernel& pair, const Candidate* c, std::size_t m,
-                                                  int lanes, PairOut* out, bool by_entry) {
+  BEADPACK_LANE_INLINE static void evaluate_batch(const PairKernel& pair, const Candidate* c,
+                                                  std::size_t m, int lanes, PairOut* out,
+                                                  bool by_entry) {
     if (by_entry) {
-      pair.template evaluate_all<L>(c, m, lanes, [&](std::size_t k) -> PairOut& { return out[c[k].p]; });
+      pair.template evaluate_all<L>(c, m, lanes,
+                                    [&](std::size_t k) -> PairOut& { return out[c[k].p]; });
     } else {
       pair.template evaluate_all<L>(c, m, lanes, [&](std::size_t k) -> PairOut& { return out[k]; });
     }
   }
-  static void batch_sse2(const PairKernel& pair, const Candidate* c, std::size_t m, int lanes, PairOut* out,
-                         bool by_entry) {
+  static void batch_sse2(const PairKernel& pair, const Candidate* c, std::size_t m, int lanes,
+                         PairOut* out, bool by_entry) {
     evaluate_batch<lanes::Sse2>(pair, c, m, lanes, out, by_entry);
   }
   // No "fma": contracting a·b + c would change the bits against the other kernels.
-  [[gnu::target("avx2")]] static void batch_avx2(const PairKernel& pair, const Candidate* c, std::size_t m,
-                                                 int lanes, PairOut* out, bool by_entry) {
+  [[gnu::target("avx2")]] static void batch_avx2(const PairKernel& pair, const Candidate* c,
+                                                 std::size_t m, int lanes, PairOut* out,
+                                                 bool by_entry) {
     evaluate_batch<lanes::Avx2>(pair, c, m, lanes, out, by_entry);
   }
   using BatchFn = void (*)(const PairKernel&, const Candidate*, std::size_t, int, PairOut*, bool);
@@ -219,13 +233,19 @@ struct Kernel {
       const auto n = static_cast<std::ptrdiff_t>(P.size());
       const std::uint32_t* off = H.list.offsets.data();
       const std::uint32_t* nb = H.list.neighbors.data();
-      const PairKernel pair{normal,        TangentialSpring{{model.friction}},
-                            rolling,       s.m_domain,
-                            dt,            P.x.data(),
-                            P.v.data(),    P.w.data(),
-                            P.r.data(),    nb,
+      const PairKernel pair{normal,
+                            TangentialSpring{{model.friction}},
+                            rolling,
+                            s.m_domain,
+                            dt,
+                            P.x.data(),
+                            P.v.data(),
+                            P.w.data(),
+                            P.r.data(),
+                            nb,
                             s.m_pair_constants.data(),
-                            H.pair_shear.data(), s.m_pair_touching.data()};
+                            H.pair_shear.data(),
+                            s.m_pair_touching.data()};
       const std::size_t room = s.m_longest_row * batch;
       const auto threads = static_cast<std::size_t>(omp_get_max_threads());
       if (s.m_candidates.size() < room * threads) s.m_candidates.resize(room * threads);
@@ -333,7 +353,8 @@ struct Kernel {
       double disp2 = 0.0;
       // The body is one inlined function called from a plain and from an OpenMP loop: inside
       // an outlined OpenMP region GCC stops inlining Eigen's small expressions.
-      const auto update = [&](std::size_t i, double& vmax2_acc, double& disp2_acc) BEADPACK_HOT_LAMBDA {
+      const auto update = [&](std::size_t i, double& vmax2_acc,
+                              double& disp2_acc) BEADPACK_HOT_LAMBDA {
         Vec3 f = f_sum[i];
         Vec3 cross_sum = c_sum[i];
         Vec3 torque = t_sum[i];
@@ -345,28 +366,31 @@ struct Kernel {
         const Vec3 vi = vw[i];
         const Vec3 wi = ww[i];
         unsigned touched = 0;
-        walls.for_each_contact(xi, ri, [&](int slot, const Vec3& nrm, double overlap) BEADPACK_HOT_LAMBDA {
-          touched |= 1u << slot;
-          const Vec3 v_c = vi + (ri * wi).cross(nrm);
-          const double rate = v_c.dot(nrm);
-          const NormalResult nr = normal.evaluate({overlap, rate, 1.0 / inv_m[i], ri});
-          f -= nr.force * nrm;
-          if constexpr (Tangential) {
-            const Vec3 v_t = v_c - rate * nrm;
-            Vec3& sh = wall_shear[i * slots + static_cast<std::size_t>(slot)];
-            const Vec3 ft = tangential_wall.evaluate(sh, nrm, v_t, nr, dt);
-            f += ft;
-            cross_sum += nrm.cross(ft);
-          }
-          if constexpr (Rolling) torque += rolling.evaluate(nrm, wi, ri, nr.force, inv_i[i], dt);
-        });
+        walls.for_each_contact(
+            xi, ri, [&](int slot, const Vec3& nrm, double overlap) BEADPACK_HOT_LAMBDA {
+              touched |= 1u << slot;
+              const Vec3 v_c = vi + (ri * wi).cross(nrm);
+              const double rate = v_c.dot(nrm);
+              const NormalResult nr = normal.evaluate({overlap, rate, 1.0 / inv_m[i], ri});
+              f -= nr.force * nrm;
+              if constexpr (Tangential) {
+                const Vec3 v_t = v_c - rate * nrm;
+                Vec3& sh = wall_shear[i * slots + static_cast<std::size_t>(slot)];
+                const Vec3 ft = tangential_wall.evaluate(sh, nrm, v_t, nr, dt);
+                f += ft;
+                cross_sum += nrm.cross(ft);
+              }
+              if constexpr (Rolling)
+                torque += rolling.evaluate(nrm, wi, ri, nr.force, inv_i[i], dt);
+            });
         if constexpr (Tangential) {
           // A wall spring whose contact has ended is gone. Most beads touch no wall and their
           // springs are zero already: writing only the loaded ones keeps those lines clean
           // (the array is 1.9 MB for 40,000 beads, written back every step otherwise).
           for (int slot = 0; slot < slots; ++slot) {
             Vec3& sh = wall_shear[i * slots + static_cast<std::size_t>(slot)];
-            if (!((touched >> slot) & 1u) && (sh.x() != 0.0 || sh.y() != 0.0 || sh.z() != 0.0)) sh.setZero();
+            if (!((touched >> slot) & 1u) && (sh.x() != 0.0 || sh.y() != 0.0 || sh.z() != 0.0))
+              sh.setZero();
           }
         } else {
           (void)touched;
@@ -383,7 +407,8 @@ struct Kernel {
       };
       if (threaded) {
 #pragma omp parallel for schedule(static) reduction(max : vmax2, disp2)
-        for (std::ptrdiff_t ii = 0; ii < n; ++ii) update(static_cast<std::size_t>(ii), vmax2, disp2);
+        for (std::ptrdiff_t ii = 0; ii < n; ++ii)
+          update(static_cast<std::size_t>(ii), vmax2, disp2);
       } else {
         for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) update(i, vmax2, disp2);
       }
@@ -451,8 +476,8 @@ void DemSolver::reserve(std::size_t n) {
   m_rev_offsets.reserve(n + 1);
 }
 
-void DemSolver::add(const Vec3& x, const Vec3& v, double r, double density,
-                    std::uint16_t species, const Vec3& w) {
+void DemSolver::add(const Vec3& x, const Vec3& v, double r, double density, std::uint16_t species,
+                    const Vec3& w) {
   if (r < m_config.r_min * (1.0 - 1e-12) || r > m_config.r_max * (1.0 + 1e-12)) {
     throw std::invalid_argument("DemSolver::add: radius outside [r_min, r_max]");
   }

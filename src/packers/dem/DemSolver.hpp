@@ -110,7 +110,7 @@ class DemSolver {
     Vec3 cross = Vec3::Zero();  // n × F_t, N
     Vec3 roll = Vec3::Zero();   // rolling torque on i, N m
   };
-  std::vector<PairOut> m_pair_out;  // threaded steps only: one slot per list entry
+  std::vector<PairOut> m_pair_out;              // threaded steps only: one slot per list entry
   std::vector<PairConstants> m_pair_constants;  // per list entry, from the two bodies
   // A list entry found in contact this step: the separation j − i, its square, the entry, i, j.
   struct Candidate {

@@ -39,8 +39,8 @@ struct ContactHistory {
 /// Where the layered insertion stands. The random draws of layer k come from the streams
 /// (seed, Positions, k) and (seed, Velocities, k), so the layer index is the RNG state.
 struct InsertionState {
-  std::size_t next = 0;       ///< index into the population of the next bead to insert
-  std::uint64_t layer = 0;    ///< layers inserted so far
+  std::size_t next = 0;     ///< index into the population of the next bead to insert
+  std::uint64_t layer = 0;  ///< layers inserted so far
 };
 
 /// Clock and step counter.

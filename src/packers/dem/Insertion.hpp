@@ -43,7 +43,7 @@ class LayerInserter {
   double m_slab_hi = 0.0;
   Domain m_domain;
   CellGrid m_grid;
-  std::vector<Vec3> m_x;    // scratch: beads in the slab (already there, then placed)
+  std::vector<Vec3> m_x;  // scratch: beads in the slab (already there, then placed)
   std::vector<double> m_r;
 };
 

@@ -81,7 +81,8 @@ struct Avx2 {
   using D = double __attribute__((vector_size(32)));
   BEADPACK_LANE_INLINE static D splat(double a) { return D{a, a, a, a}; }
   BEADPACK_LANE_INLINE static D sqrt(D a) {
-    return D{__builtin_sqrt(a[0]), __builtin_sqrt(a[1]), __builtin_sqrt(a[2]), __builtin_sqrt(a[3])};
+    return D{__builtin_sqrt(a[0]), __builtin_sqrt(a[1]), __builtin_sqrt(a[2]),
+             __builtin_sqrt(a[3])};
   }
 };
 

@@ -15,8 +15,8 @@
 
 #include "core/Errors.hpp"
 #include "core/Invariants.hpp"
-#include "packers/deposition/Depositor.hpp"
 #include "geometry/PackingFractions.hpp"
+#include "packers/deposition/Depositor.hpp"
 #include "scene/Population.hpp"
 
 namespace beadpack {

@@ -62,7 +62,8 @@ static_assert(sizeof(LsParticle) == 64, "the scan loads a sphere as two 32-byte 
                                               std::uint32_t count, const ScanSubject& subject,
                                               const ScanFrame& frame) {
   constexpr int width = 4;
-  constexpr double magic = 6755399441055744.0;  // 1.5·2^52: adding and subtracting rounds to an integer
+  constexpr double magic =
+      6755399441055744.0;  // 1.5·2^52: adding and subtracting rounds to an integer
   const double infinity = std::numeric_limits<double>::infinity();
   const V4 zero{};
   const V4 none = zero + infinity;
@@ -70,7 +71,8 @@ static_assert(sizeof(LsParticle) == 64, "the scan loads a sphere as two 32-byte 
   const double s_now = frame.scale;
   const double gamma = frame.growth_rate;
   const double lx = frame.length[0], ly = frame.length[1], lz = frame.length[2];
-  const double ix = frame.inverse_length[0], iy = frame.inverse_length[1], iz = frame.inverse_length[2];
+  const double ix = frame.inverse_length[0], iy = frame.inverse_length[1],
+               iz = frame.inverse_length[2];
 
   V4 best = none;
   M4 lane{};
@@ -111,7 +113,8 @@ static_assert(sizeof(LsParticle) == 64, "the scan loads a sphere as two 32-byte 
     const M4 closing = b < 0.0;
     const V4 q = closing ? root - b : -(b + root);
     const V4 t = (closing ? c : q) / (closing ? q : a);
-    const M4 hit = ((closing & ((disc >= 0.0) | (c <= 0.0))) | (~closing & (a < 0.0))) & (lane < end);
+    const M4 hit =
+        ((closing & ((disc >= 0.0) | (c <= 0.0))) | (~closing & (a < 0.0))) & (lane < end);
     const V4 t0 = t < 0.0 ? zero : t;  // std::max(t, 0.0)
     const V4 when = (~closing & (disc < 0.0)) ? zero : t0;
     const V4 time = hit ? now + when : none;
@@ -139,13 +142,13 @@ static_assert(sizeof(LsParticle) == 64, "the scan loads a sphere as two 32-byte 
 // One entry per instruction set, the same arithmetic. fp-contract=off: no fused multiply-add
 // may ever be formed (neither target has FMA; this keeps it so if one is added).
 [[gnu::optimize("no-math-errno", "fp-contract=off")]] ScanResult scan_baseline(
-    const LsParticle* particles, const std::uint32_t* row, std::uint32_t count, const ScanSubject& subject,
-    const ScanFrame& frame) {
+    const LsParticle* particles, const std::uint32_t* row, std::uint32_t count,
+    const ScanSubject& subject, const ScanFrame& frame) {
   return scan(particles, row, count, subject, frame);
 }
 [[gnu::target("avx2"), gnu::optimize("no-math-errno", "fp-contract=off")]] ScanResult scan_avx2(
-    const LsParticle* particles, const std::uint32_t* row, std::uint32_t count, const ScanSubject& subject,
-    const ScanFrame& frame) {
+    const LsParticle* particles, const std::uint32_t* row, std::uint32_t count,
+    const ScanSubject& subject, const ScanFrame& frame) {
   return scan(particles, row, count, subject, frame);
 }
 }  // namespace
@@ -165,8 +168,9 @@ ScanIsa best_scan_isa() {
   return best;
 }
 
-ScanResult earliest_contact(const LsParticle* particles, const std::uint32_t* row, std::uint32_t count,
-                            const ScanSubject& subject, const ScanFrame& frame, ScanIsa isa) {
+ScanResult earliest_contact(const LsParticle* particles, const std::uint32_t* row,
+                            std::uint32_t count, const ScanSubject& subject, const ScanFrame& frame,
+                            ScanIsa isa) {
   switch (isa) {
     case ScanIsa::Avx2:
       return scan_avx2(particles, row, count, subject, frame);

@@ -18,18 +18,18 @@ namespace beadpack {
 
 /// The sphere whose contacts are sought, at the present.
 struct ScanSubject {
-  double x, y, z;     ///< centre now, d̄
-  double u, w, e;     ///< velocity, √(kT/m)
-  double a;           ///< diameter factor
+  double x, y, z;  ///< centre now, d̄
+  double u, w, e;  ///< velocity, √(kT/m)
+  double a;        ///< diameter factor
 };
 
 /// The frame of the scan: time, growth and the periodic box.
 struct ScanFrame {
-  double now;                  ///< present time, from the time base
-  double scale;                ///< s(now)
-  double growth_rate;          ///< γ
-  double length[3];            ///< box lengths, d̄
-  double inverse_length[3];    ///< 1/L on periodic axes, 0 on the others (no image there)
+  double now;                ///< present time, from the time base
+  double scale;              ///< s(now)
+  double growth_rate;        ///< γ
+  double length[3];          ///< box lengths, d̄
+  double inverse_length[3];  ///< 1/L on periodic axes, 0 on the others (no image there)
 };
 
 /// The first contact: `time` is absolute (now + τ), `index` the position in the row, or
@@ -56,7 +56,8 @@ inline constexpr std::uint32_t scan_width = 4;
 /// must be 64-byte records as LsParticle is. Four neighbours at a time: the records are
 /// loaded whole and transposed in registers (no scratch arrays). AVX-512 (eight lanes) was
 /// tried: GCC 12 turns its vector-extension compares into scalar code, 2× slower.
-ScanResult earliest_contact(const LsParticle* particles, const std::uint32_t* row, std::uint32_t count,
-                            const ScanSubject& subject, const ScanFrame& frame, ScanIsa isa);
+ScanResult earliest_contact(const LsParticle* particles, const std::uint32_t* row,
+                            std::uint32_t count, const ScanSubject& subject, const ScanFrame& frame,
+                            ScanIsa isa);
 
 }  // namespace beadpack

@@ -85,9 +85,12 @@ class EventQueue {
   // the chain up the tree twice as long).
   __extension__ using Key = unsigned __int128;
   static Key key(double time, std::uint32_t id) {
-    return (static_cast<Key>(std::bit_cast<std::uint64_t>(time + 0.0)) << 32) | id;  // + 0.0: −0 → +0
+    return (static_cast<Key>(std::bit_cast<std::uint64_t>(time + 0.0)) << 32) |
+           id;  // + 0.0: −0 → +0
   }
-  static double time_of(Key k) { return std::bit_cast<double>(static_cast<std::uint64_t>(k >> 32)); }
+  static double time_of(Key k) {
+    return std::bit_cast<double>(static_cast<std::uint64_t>(k >> 32));
+  }
   static std::uint32_t id_of(Key k) { return static_cast<std::uint32_t>(k); }
   // A leaf past the last id: later than every id (it loses ties to every real id).
   static Key padding() { return key(std::numeric_limits<double>::infinity(), UINT32_MAX); }

@@ -53,13 +53,16 @@ constexpr double start_clearance = 0.999;
 
 void check_settings(const LsSettings& ls) {
   if (!(ls.growth_rate > 0.0) || !std::isfinite(ls.growth_rate)) {
-    throw InputError("ls.growth_rate = " + format_value(ls.growth_rate) + ": must be a finite number > 0");
+    throw InputError("ls.growth_rate = " + format_value(ls.growth_rate) +
+                     ": must be a finite number > 0");
   }
   if (!(ls.max_pressure > 1.0)) {
-    throw InputError("ls.max_pressure = " + format_value(ls.max_pressure) + ": must be > 1 (reduced pressure of an ideal gas)");
+    throw InputError("ls.max_pressure = " + format_value(ls.max_pressure) +
+                     ": must be > 1 (reduced pressure of an ideal gas)");
   }
   if (!(ls.max_collision_rate > 0.0)) {
-    throw InputError("ls.max_collision_rate = " + format_value(ls.max_collision_rate) + ": must be > 0");
+    throw InputError("ls.max_collision_rate = " + format_value(ls.max_collision_rate) +
+                     ": must be > 0");
   }
   if (!(ls.initial_fraction > 0.0 && ls.initial_fraction <= 0.45)) {
     throw InputError("ls.initial_fraction = " + format_value(ls.initial_fraction) +
@@ -69,21 +72,22 @@ void check_settings(const LsSettings& ls) {
 
 struct Setup {
   LsState state;
-  double unit = 1.0;                    // d̄, m
+  double unit = 1.0;  // d̄, m
   std::vector<std::uint16_t> species;
-  std::vector<std::int64_t> ids;        // empty: 1..N
-  Container container;                  // the output container, before its height is known
+  std::vector<std::int64_t> ids;  // empty: 1..N
+  Container container;            // the output container, before its height is known
   bool periodic_box = false;
 };
 
 /// Random sequential placement of spheres of radii `r` (internal units) in `bounds`,
 /// largest first. Stream Positions.
-std::vector<Vec3> place_at_random(const LsBounds& bounds, const std::vector<double>& r, std::uint64_t seed,
-                                  double initial_fraction) {
+std::vector<Vec3> place_at_random(const LsBounds& bounds, const std::vector<double>& r,
+                                  std::uint64_t seed, double initial_fraction) {
   const std::size_t n = r.size();
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return r[a] > r[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return r[a] > r[b]; });
   const auto [lo, hi] = std::minmax_element(r.begin(), r.end());
   Domain domain;
   domain.lower = bounds.lower;
@@ -119,8 +123,8 @@ std::vector<Vec3> place_at_random(const LsBounds& bounds, const std::vector<doub
     }
     if (!placed) {
       throw InputError("ls.initial_fraction = " + format_value(initial_fraction) +
-                       ": no room found for a bead after " + std::to_string(max_placement_attempts) +
-                       " random attempts; lower it");
+                       ": no room found for a bead after " +
+                       std::to_string(max_placement_attempts) + " random attempts; lower it");
     }
   }
   return x;
@@ -132,7 +136,8 @@ Setup setup_from_scene(const Scene& scene, std::uint64_t seed) {
   const std::size_t n = pop.size();
   Setup setup;
   setup.species = pop.species;
-  setup.unit = std::accumulate(pop.diameter.begin(), pop.diameter.end(), 0.0) / static_cast<double>(n);
+  setup.unit =
+      std::accumulate(pop.diameter.begin(), pop.diameter.end(), 0.0) / static_cast<double>(n);
   std::vector<double> a(n);
   double solid = 0.0;  // nominal solid volume, d̄³
   for (std::size_t i = 0; i < n; ++i) {
@@ -172,8 +177,9 @@ Setup setup_from_scene(const Scene& scene, std::uint64_t seed) {
     const double lateral = c.is_cylinder() ? 2.0 * bounds.cylinder_radius
                                            : std::min(bounds.upper.x(), bounds.upper.y());
     if (lateral < 2.0 * amax || height < 2.0 * amax) {
-      throw InputError("ls.boundary = container: the vessel (" + format_value(lateral * setup.unit) +
-                       " m wide, lid at " + format_value(height * setup.unit) +
+      throw InputError("ls.boundary = container: the vessel (" +
+                       format_value(lateral * setup.unit) + " m wide, lid at " +
+                       format_value(height * setup.unit) +
                        " m for this count) is narrower than two of the largest beads");
     }
   }
@@ -203,7 +209,9 @@ Setup setup_from_packing(const Scene& scene, const Packing& start) {
   LsBounds& bounds = setup.state.bounds;
   const bool fully_periodic = !c.is_cylinder() && c.periodic[0] && c.periodic[1] && c.periodic[2];
   if (scene.ls.boundary == LsSettings::Boundary::Periodic && !fully_periodic) {
-    throw InputError("ls.boundary = periodic: the start packing's container is not a box periodic on all axes; use ls.boundary = container");
+    throw InputError(
+        "ls.boundary = periodic: the start packing's container is not a box periodic on all axes; "
+        "use ls.boundary = container");
   }
   double top = 0.0;
   for (std::size_t i = 0; i < n; ++i) top = std::max(top, start.x[i].z() + start.r[i]);
@@ -255,7 +263,9 @@ Setup setup_from_packing(const Scene& scene, const Packing& start) {
     }
   }
   if (!(s_free > 1e-3)) {
-    throw InputError("--from packing: two spheres (or a sphere and a wall) nearly coincide; cannot scale the radii to clear them");
+    throw InputError(
+        "--from packing: two spheres (or a sphere and a wall) nearly coincide; cannot scale the "
+        "radii to clear them");
   }
   setup.state.scale = start_clearance * s_free;
   return setup;
@@ -289,7 +299,8 @@ std::vector<std::size_t> spatial_order(const LsState& state) {
   }
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
   return order;
 }
 
@@ -319,11 +330,13 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, con
   if (setup.periodic_box) {
     // Minimum images must be unique for every neighbourhood pair up to the densest packing.
     const double amax = std::max_element(state.particles.begin(), state.particles.end(),
-                                         [](const auto& p, const auto& q) { return p.a < q.a; })->a;
+                                         [](const auto& p, const auto& q) { return p.a < q.a; })
+                            ->a;
     double solid = 0.0;
     for (const auto& p : state.particles) solid += std::numbers::pi / 6.0 * p.a * p.a * p.a;
     const double s_max = std::cbrt(state.bounds.volume() / solid);  // φ = 1
-    const double reach = 4.0 * (1.0 + LsControl{}.neighbourhood_margin) * 0.5 * amax * s_max;  // ≥ 2 (R_i + R_j)
+    const double reach =
+        4.0 * (1.0 + LsControl{}.neighbourhood_margin) * 0.5 * amax * s_max;  // ≥ 2 (R_i + R_j)
     if (state.bounds.length().minCoeff() < reach) {
       throw InputError("ls.boundary = periodic: " + std::to_string(n) +
                        " beads make a box too small for the largest bead; raise composition.count");
@@ -455,12 +468,14 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, con
   info.set("wall_collisions", static_cast<std::int64_t>(final_state.wall_collisions));
   info.set("neighbourhood_renewals", static_cast<std::int64_t>(final_state.exits));
   info.set("events_per_s", static_cast<double>(final_state.events) / std::max(info.wall_s, 1e-9));
-  info.set("collisions_per_s", static_cast<double>(final_state.collisions) / std::max(info.wall_s, 1e-9));
+  info.set("collisions_per_s",
+           static_cast<double>(final_state.collisions) / std::max(info.wall_s, 1e-9));
   info.set("final_pressure", final_state.pressure);
   info.set("final_collision_rate", final_state.collision_rate);
   info.set("stopped_by", std::string(stop_name(stop)));
   info.set("max_overlap_rel", info.max_overlap_rel);
-  info.set("max_collision_overlap_rel", std::max(final_state.max_overlap_rel, final_state.max_wall_overlap_rel));
+  info.set("max_collision_overlap_rel",
+           std::max(final_state.max_overlap_rel, final_state.max_wall_overlap_rel));
   info.set("final_mean_diameter", diameter_sum / static_cast<double>(n));
   info.set("growth_rate", final_state.growth_rate);
   info.set("simulated_time", final_state.elapsed + final_state.time);

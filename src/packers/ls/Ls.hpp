@@ -9,6 +9,7 @@
 namespace beadpack {
 
 /// Packs `scene` with the ls method (see this folder's files for the algorithm and its papers).
-RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, const Packing* start = nullptr);
+RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress,
+                 const Packing* start = nullptr);
 
 }  // namespace beadpack

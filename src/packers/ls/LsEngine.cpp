@@ -43,7 +43,8 @@ constexpr std::uint32_t min_capacity = 16;
 // Rows are read four entries at a time (earliest_contact), so every entry of a pool block and
 // of a slot's inline row holds a valid index; blocks are whole cache lines (16 indices), so
 // a row starts on a line.
-constexpr std::uint32_t row_align = static_cast<std::uint32_t>(cache_line_bytes / sizeof(std::uint32_t));
+constexpr std::uint32_t row_align =
+    static_cast<std::uint32_t>(cache_line_bytes / sizeof(std::uint32_t));
 static_assert(row_align % scan_width == 0 && min_capacity % row_align == 0);
 std::uint32_t block_capacity(std::uint32_t count) {
   return (std::max(min_capacity, 2 * count) + (row_align - 1)) & ~(row_align - 1);
@@ -59,13 +60,15 @@ double LsBounds::volume() const {
 
 LsEngine::LsEngine(LsState state, const LsControl& control) : m_s(std::move(state)), m_c(control) {
   const std::size_t n = m_s.particles.size();
-  if (n >= static_cast<std::size_t>(INT32_MAX)) throw std::invalid_argument("LsEngine: too many spheres");
+  if (n >= static_cast<std::size_t>(INT32_MAX))
+    throw std::invalid_argument("LsEngine: too many spheres");
   m_length = m_s.bounds.length();
   m_inverse_length = m_length.cwiseInverse();
   m_periodic = m_s.bounds.periodic;
   if (m_s.bounds.cylinder) m_periodic[0] = m_periodic[1] = false;
   m_all_periodic = m_periodic[0] && m_periodic[1] && m_periodic[2];
-  for (int a = 0; a < 3; ++a) m_image_inverse[a] = m_periodic[static_cast<std::size_t>(a)] ? m_inverse_length[a] : 0.0;
+  for (int a = 0; a < 3; ++a)
+    m_image_inverse[a] = m_periodic[static_cast<std::size_t>(a)] ? m_inverse_length[a] : 0.0;
 
   if (m_s.bounds.cylinder) {
     m_walls.push_back({true, 0, m_s.bounds.cylinder_radius, 1.0});
@@ -96,7 +99,8 @@ LsEngine::LsEngine(LsState state, const LsControl& control) : m_s(std::move(stat
   m_mark.assign(n, 0);
   m_queue = EventQueue(n);
   m_prefetch = n * sizeof(LsParticle) > prefetch_above_bytes;
-  m_window_target = std::max<std::int64_t>(1, std::llround(m_c.window_collisions * static_cast<double>(n)));
+  m_window_target =
+      std::max<std::int64_t>(1, std::llround(m_c.window_collisions * static_cast<double>(n)));
   m_kinetic = kinetic_energy();
   if (m_s.window_collisions == 0 && m_s.window_virial == 0.0) {
     m_s.window_start = m_s.time;
@@ -123,8 +127,9 @@ void LsEngine::check_start() const {
       min_image(r);
       const double overlap = (0.5 * (p.a + q.a) - r.norm() / s_now) / std::min(p.a, q.a);
       if (overlap > m_c.overlap_limit_rel) {
-        throw RunError("ls: the start has spheres " + std::to_string(i) + " and " + std::to_string(j) +
-                       " overlapping by " + format_value(overlap) + " of the smaller diameter");
+        throw RunError("ls: the start has spheres " + std::to_string(i) + " and " +
+                       std::to_string(j) + " overlapping by " + format_value(overlap) +
+                       " of the smaller diameter");
       }
     }
     const double gap = [&] {
@@ -173,7 +178,8 @@ void LsEngine::build_lists() {
   domain.upper = m_s.bounds.upper;
   domain.periodic = m_periodic;
   // Neighbourhoods overlap when |c_i − c_j| < R_i + R_j: the builder's criterion with skin 0.
-  const NeighborList list = build_neighbor_list(domain, centre, radius, 0.0, NeighborList::Kind::Full);
+  const NeighborList list =
+      build_neighbor_list(domain, centre, radius, 0.0, NeighborList::Kind::Full);
   m_slot.resize(n);
   m_pool.clear();
   for (std::uint32_t i = 0; i < n; ++i) {
@@ -413,9 +419,13 @@ LsEngine::Event LsEngine::predict(std::uint32_t i) const {
   const Slot& slot = m_slot[i];
   const std::uint32_t* neighbours = row(slot);
   const ScanSubject subject{xi.x(), xi.y(), xi.z(), vi.x(), vi.y(), vi.z(), ai};
-  const ScanFrame frame{now, s_now, gamma, {m_length.x(), m_length.y(), m_length.z()},
+  const ScanFrame frame{now,
+                        s_now,
+                        gamma,
+                        {m_length.x(), m_length.y(), m_length.z()},
                         {m_image_inverse.x(), m_image_inverse.y(), m_image_inverse.z()}};
-  const ScanResult first = earliest_contact(m_s.particles.data(), neighbours, slot.count, subject, frame, m_scan_isa);
+  const ScanResult first =
+      earliest_contact(m_s.particles.data(), neighbours, slot.count, subject, frame, m_scan_isa);
   if (first.index < slot.count) {
     const std::uint32_t j = neighbours[first.index];
     best = {first.time, {static_cast<std::int32_t>(j), m_collisions[j]}};
@@ -436,7 +446,8 @@ LsEngine::Event LsEngine::predict(std::uint32_t i) const {
 void LsEngine::prefetch_neighbours(std::uint32_t i) const {
   const Slot& slot = m_slot[i];
   const std::uint32_t* neighbours = row(slot);
-  for (std::uint32_t k = 0; k < slot.count; ++k) __builtin_prefetch(m_s.particles.data() + neighbours[k]);
+  for (std::uint32_t k = 0; k < slot.count; ++k)
+    __builtin_prefetch(m_s.particles.data() + neighbours[k]);
 }
 
 void LsEngine::predict_all() {
@@ -476,7 +487,8 @@ void LsEngine::collide(std::uint32_t i, std::uint32_t j) {
     m_s.max_overlap_rel = overlap;
     if (overlap > m_c.overlap_limit_rel) {
       throw RunError("ls: spheres " + std::to_string(i) + " and " + std::to_string(j) +
-                     " overlap by " + format_value(overlap) + " of the smaller diameter at a collision (limit " +
+                     " overlap by " + format_value(overlap) +
+                     " of the smaller diameter at a collision (limit " +
                      format_value(m_c.overlap_limit_rel) + "): round-off beyond tolerance");
     }
   }
@@ -512,8 +524,9 @@ void LsEngine::hit_wall(std::uint32_t i, std::size_t w) {
   if (overlap > m_s.max_wall_overlap_rel) {
     m_s.max_wall_overlap_rel = overlap;
     if (overlap > m_c.overlap_limit_rel) {
-      throw RunError("ls: sphere " + std::to_string(i) + " overlaps a wall by " + format_value(overlap) +
-                     " of its diameter (limit " + format_value(m_c.overlap_limit_rel) + ")");
+      throw RunError("ls: sphere " + std::to_string(i) + " overlaps a wall by " +
+                     format_value(overlap) + " of its diameter (limit " +
+                     format_value(m_c.overlap_limit_rel) + ")");
     }
   }
   const double w_in = p.v.dot(n);

@@ -37,8 +37,9 @@ struct LsControl {
   /// Rescale the velocities to kT = 1 when the kinetic energy has grown by this fraction
   /// (the growth kicks heat the system); ≤ 0: never rescale.
   double rescale_tolerance = 0.05;
-  double window_collisions = 2.0;     ///< collisions per particle in one pressure window
-  double overlap_limit_rel = 1.0e-12; ///< an overlap beyond this (over the smaller diameter) is a RunError
+  double window_collisions = 2.0;  ///< collisions per particle in one pressure window
+  double overlap_limit_rel =
+      1.0e-12;  ///< an overlap beyond this (over the smaller diameter) is a RunError
   /// Smallest speed at which a collided pair (or sphere and wall) opens in the frame of the
   /// growing surfaces, √(kT/m). Guards grazing collisions against round-off (see
   /// LsEngine.cpp); it changes one collision in ~10⁶ by ~10⁻⁶ kT.
@@ -100,9 +101,9 @@ class LsEngine {
   static constexpr std::size_t max_walls = 8;  // a cylinder and its two lids, or a box's six
   struct Wall {
     bool cylinder;
-    int axis;        // plane: the axis it is normal to
-    double position; // plane: its coordinate; cylinder: its radius
-    double outward;  // plane: +1 at the upper side, −1 at the lower
+    int axis;         // plane: the axis it is normal to
+    double position;  // plane: its coordinate; cylinder: its radius
+    double outward;   // plane: +1 at the upper side, −1 at the lower
   };
 
   // Minimum image without branches: a pair straddling a periodic face is common in a small
@@ -171,7 +172,9 @@ class LsEngine {
     std::uint32_t inline_row[slot_row_capacity];
   };
   static_assert(sizeof(Slot) == 128, "a slot is two cache lines (prefetch_slot)");
-  const std::uint32_t* row(const Slot& s) const { return s.capacity == 0 ? s.inline_row : m_pool.data() + s.offset; }
+  const std::uint32_t* row(const Slot& s) const {
+    return s.capacity == 0 ? s.inline_row : m_pool.data() + s.offset;
+  }
   std::uint32_t* row(Slot& s) { return s.capacity == 0 ? s.inline_row : m_pool.data() + s.offset; }
   void set_row(std::uint32_t i, const std::uint32_t* neighbours, std::uint32_t count);
   void prefetch_slot(std::uint32_t i) const {
@@ -182,7 +185,7 @@ class LsEngine {
   LargeArray<Slot> m_slot;
   // Collisions of each sphere since the start; a prediction with an older count is stale.
   LargeArray<std::uint32_t> m_collisions;
-  bool m_prefetch = false;                   // see prefetch_above_bytes
+  bool m_prefetch = false;                     // see prefetch_above_bytes
   const ScanIsa m_scan_isa = best_scan_isa();  // every instruction set gives the same bits
   EventQueue m_queue;
   std::vector<Wall> m_walls;
@@ -191,9 +194,9 @@ class LsEngine {
   // start on a cache line (capacities are multiples of 16 indices).
   LargeArray<std::uint32_t> m_pool;
 
-  std::optional<CellGrid> m_grid;       // the present neighbourhoods (each renewal moves its entry)
-  double m_slack = 0.0;                 // how far any neighbourhood reaches past its level's
-  double m_slack_limit = 0.0;           // rebuild beyond this
+  std::optional<CellGrid> m_grid;  // the present neighbourhoods (each renewal moves its entry)
+  double m_slack = 0.0;            // how far any neighbourhood reaches past its level's
+  double m_slack_limit = 0.0;      // rebuild beyond this
   LargeArray<std::uint64_t> m_mark;
   std::uint64_t m_epoch = 2;
   std::vector<std::uint32_t> m_scratch;

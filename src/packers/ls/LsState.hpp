@@ -69,14 +69,14 @@ struct LsState {
   double kinetic_target = 0.0;  ///< kinetic energy each rescaling restores: (3/2)·N·kT
   Rng rng{0};                   ///< the run's velocity stream, for whatever draws come later
 
-  std::int64_t events = 0;           ///< collisions + wall collisions + neighbourhood exits
-  std::int64_t collisions = 0;       ///< pair collisions
+  std::int64_t events = 0;      ///< collisions + wall collisions + neighbourhood exits
+  std::int64_t collisions = 0;  ///< pair collisions
   std::int64_t wall_collisions = 0;
-  std::int64_t exits = 0;            ///< neighbourhood renewals
-  std::int64_t stale = 0;            ///< invalidated events met in the queue (not in `events`)
+  std::int64_t exits = 0;  ///< neighbourhood renewals
+  std::int64_t stale = 0;  ///< invalidated events met in the queue (not in `events`)
   std::int64_t rescales = 0;
-  std::int64_t grid_rebuilds = 0;    ///< cell grids of the neighbourhoods built anew
-  double wall_impulse = 0.0;         ///< Σ J over every wall collision so far, √(m kT)
+  std::int64_t grid_rebuilds = 0;  ///< cell grids of the neighbourhoods built anew
+  double wall_impulse = 0.0;       ///< Σ J over every wall collision so far, √(m kT)
 
   // The pressure window (collision virial, Allen & Tildesley 1987, §2.4):
   // p = PV/(NkT) = 1 + (Σ σ_ij·Δp_ij + Σ r_i·J_i) / (3 N kT Δt). The second sum runs over the
@@ -84,14 +84,15 @@ struct LsState {
   // by the virial theorem with the wall forces acting at the contact points, 3PV = 2K +
   // Σ σ Δp/Δt + Σ r J/Δt with P the pressure on the vessel's walls (∮ x·n dA = 3V), so p is
   // the vessel's own PV/(NkT); a periodic box has no wall term.
-  double window_start = 0.0;         ///< from the time base
+  double window_start = 0.0;  ///< from the time base
   std::int64_t window_collisions = 0;
-  double window_virial = 0.0;        ///< Σ σ_ij·|Δp_ij| over the window
-  double window_kinetic = 0.0;       ///< kinetic energy when the window opened
-  double pressure = 0.0;             ///< reduced pressure of the last closed window
-  double collision_rate = 0.0;       ///< collisions per particle per time unit, last window
-  double max_overlap_rel = 0.0;      ///< largest pair overlap met at a collision, over the smaller diameter
-  double max_wall_overlap_rel = 0.0; ///< the same against a wall, over the diameter
+  double window_virial = 0.0;   ///< Σ σ_ij·|Δp_ij| over the window
+  double window_kinetic = 0.0;  ///< kinetic energy when the window opened
+  double pressure = 0.0;        ///< reduced pressure of the last closed window
+  double collision_rate = 0.0;  ///< collisions per particle per time unit, last window
+  double max_overlap_rel =
+      0.0;  ///< largest pair overlap met at a collision, over the smaller diameter
+  double max_wall_overlap_rel = 0.0;  ///< the same against a wall, over the diameter
 
   /// s at time `t` (from the time base).
   double scale_at(double t) const { return scale + growth_rate * t; }

@@ -23,7 +23,8 @@ namespace {
 
 // A small binary bed (size ratio ~3, 10 vol% small: ~125 L and ~375 S beads, ~12 mm deep)
 // that every packer finishes in seconds.
-const std::string small_scene = test::paper_binary_scene_opening("conformance", 0.012, 0.04) + R"([composition]
+const std::string small_scene =
+    test::paper_binary_scene_opening("conformance", 0.012, 0.04) + R"([composition]
 volume_fractions = { L = 0.9, S = 0.1 }
 count = 500
 [material]
@@ -77,7 +78,8 @@ TEST_CASE("every packer keeps the packer contract", "[conformance]") {
       // No overlap beyond what the method may leave, and the reported figure is the true one.
       const double worst = max_overlap_rel(p);
       CHECK(worst <= allowed_overlap(m));
-      CHECK_THAT(result.info.max_overlap_rel, WithinRel(worst, 1e-9) || Catch::Matchers::WithinAbs(worst, 1e-15));
+      CHECK_THAT(result.info.max_overlap_rel,
+                 WithinRel(worst, 1e-9) || Catch::Matchers::WithinAbs(worst, 1e-15));
       // The method's own φ is the analysis' figure of the kind it names.
       const FigureValue* kind = result.info.find("packing_fraction_kind");
       REQUIRE(kind != nullptr);

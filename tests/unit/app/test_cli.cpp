@@ -66,7 +66,9 @@ TEST_CASE("bad input gives exit 2, names the key, and writes nothing", "[cli]") 
     const auto out_dir = dir / "out";
     std::vector<std::string> args = c.args;
     // run takes a folder, analyze a report file inside one: either way nothing may appear.
-    args.insert(args.end(), {"--out", c.args.front() == "analyze" ? (out_dir / "report.json").string() : out_dir.string()});
+    args.insert(args.end(),
+                {"--out", c.args.front() == "analyze" ? (out_dir / "report.json").string()
+                                                      : out_dir.string()});
     if (c.args.front() == "frobnicate") args = c.args;
     const auto result = run_beadpack(args);
     INFO(result.err);

@@ -4,11 +4,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "io/LammpsDump.hpp"
 #include "support/Files.hpp"
@@ -46,12 +45,14 @@ double json_number(const std::filesystem::path& run_json, const char* key) {
 }
 }  // namespace
 
-TEST_CASE("a periodic ls run writes its box into packing.dump and continues in it with --from", "[cli][ls]") {
+TEST_CASE("a periodic ls run writes its box into packing.dump and continues in it with --from",
+          "[cli][ls]") {
   TempDir dir;
   const auto scene = dir / "periodic.toml";
   write_text(scene, periodic_scene);
   const auto first = dir / "first";
-  const auto run1 = run_beadpack({"run", scene.string(), "--method", "ls", "--seed", "2", "--out", first.string(), "--quiet"});
+  const auto run1 = run_beadpack(
+      {"run", scene.string(), "--method", "ls", "--seed", "2", "--out", first.string(), "--quiet"});
   INFO(run1.err);
   REQUIRE(run1.exit_code == 0);
 
@@ -72,8 +73,9 @@ TEST_CASE("a periodic ls run writes its box into packing.dump and continues in i
   // different initial fraction makes sure the box is the dump's: a fresh start would pick
   // a box 1.14× wider.
   const auto second = dir / "second";
-  const auto run2 = run_beadpack({"run", scene.string(), "--method", "ls", "--from", (first / "packing.dump").string(),
-                                  "--set", "ls.initial_fraction=0.2", "--out", second.string(), "--quiet"});
+  const auto run2 = run_beadpack({"run", scene.string(), "--method", "ls", "--from",
+                                  (first / "packing.dump").string(), "--set",
+                                  "ls.initial_fraction=0.2", "--out", second.string(), "--quiet"});
   INFO(run2.err);
   REQUIRE(run2.exit_code == 0);
   const LammpsDump box2 = read_lammps_dump_frame(second / "packing.dump", {"A"});
@@ -104,8 +106,9 @@ TEST_CASE("a periodic ls run writes its box into packing.dump and continues in i
     dump = dump.substr(0, at) + bounds.str() + dump.substr(atoms);
     write_text(dir / "shifted.dump", dump);
     const auto shifted = dir / "shifted";
-    const auto run4 = run_beadpack({"run", scene.string(), "--method", "ls", "--from", (dir / "shifted.dump").string(),
-                                    "--out", shifted.string(), "--quiet"});
+    const auto run4 =
+        run_beadpack({"run", scene.string(), "--method", "ls", "--from",
+                      (dir / "shifted.dump").string(), "--out", shifted.string(), "--quiet"});
     INFO(run4.err);
     REQUIRE(run4.exit_code == 0);
     const LammpsDump box4 = read_lammps_dump_frame(shifted / "packing.dump", {"A"});
@@ -122,8 +125,9 @@ TEST_CASE("a periodic ls run writes its box into packing.dump and continues in i
   // The CSV of the same run has no box: its spheres lie outside the scene's, and the message
   // names the way out; nothing is written.
   const auto third = dir / "third";
-  const auto run3 = run_beadpack({"run", scene.string(), "--method", "ls", "--from", (first / "packing.csv").string(),
-                                  "--out", third.string(), "--quiet"});
+  const auto run3 =
+      run_beadpack({"run", scene.string(), "--method", "ls", "--from",
+                    (first / "packing.csv").string(), "--out", third.string(), "--quiet"});
   REQUIRE(run3.exit_code == 2);
   CHECK_THAT(run3.err, Contains("packing.dump"));
   CHECK_THAT(run3.err, Contains("container.size"));

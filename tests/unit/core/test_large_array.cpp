@@ -11,7 +11,9 @@
 using namespace beadpack;
 
 namespace {
-bool aligned(const void* p, std::size_t alignment) { return reinterpret_cast<std::uintptr_t>(p) % alignment == 0; }
+bool aligned(const void* p, std::size_t alignment) {
+  return reinterpret_cast<std::uintptr_t>(p) % alignment == 0;
+}
 }  // namespace
 
 TEST_CASE("large arrays start on a cache line, also after growing", "[core]") {
@@ -42,7 +44,8 @@ TEST_CASE("large arrays of 2 MiB and more start on a huge page and keep their va
   REQUIRE(v[999] == 1.5);
   REQUIRE(v[1000] == 1000.0);
   // A block is a whole number of huge pages, so that its last page can be huge too.
-  REQUIRE(LargeArrayAllocator<double>::block_bytes(huge_page_bytes / sizeof(double) + 1) == 2 * huge_page_bytes);
+  REQUIRE(LargeArrayAllocator<double>::block_bytes(huge_page_bytes / sizeof(double) + 1) ==
+          2 * huge_page_bytes);
   REQUIRE(LargeArrayAllocator<double>::block_bytes(10) == 10 * sizeof(double));
 }
 

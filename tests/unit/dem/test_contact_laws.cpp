@@ -3,7 +3,6 @@
 //
 // The contact-law evaluators and the restitution → damping maps, against closed forms.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <numbers>
 
@@ -56,12 +55,14 @@ TEST_CASE("Hertz normal force is 4/3 Y* √R* δ^{3/2} at rest", "[dem][laws]") 
   const HertzNormal law{{5e6, 2e6, 0.0, 1.0}};
   const ContactGeometry g{1e-5, 0.0, 1e-5, 1e-3};
   const NormalResult r = law.evaluate(g);
-  REQUIRE_THAT(r.force, WithinRel(4.0 / 3.0 * 5e6 * std::sqrt(1e-3) * std::pow(1e-5, 1.5), tol::round_off));
+  REQUIRE_THAT(r.force,
+               WithinRel(4.0 / 3.0 * 5e6 * std::sqrt(1e-3) * std::pow(1e-5, 1.5), tol::round_off));
   // Mindlin: k_t = 8 G* √(R* δ).
   REQUIRE_THAT(r.k_t, WithinRel(8.0 * 2e6 * std::sqrt(1e-3 * 1e-5), tol::round_off));
 }
 
-TEST_CASE("Coulomb slider caps the tangential force at μ F_n and resets the spring", "[dem][laws]") {
+TEST_CASE("Coulomb slider caps the tangential force at μ F_n and resets the spring",
+          "[dem][laws]") {
   const TangentialSpring law{{0.3}};
   const Vec3 n(0, 0, 1);
   NormalResult nr{2.0, 1000.0, 0.0};
@@ -84,7 +85,8 @@ TEST_CASE("tangential spring is rotated into the new tangent plane, length kept"
   REQUIRE_THAT(shear.norm(), WithinRel(1e-5, tol::round_off));
 }
 
-TEST_CASE("a small turn of the contact keeps the spring's length to round-off (series branch)", "[dem][laws]") {
+TEST_CASE("a small turn of the contact keeps the spring's length to round-off (series branch)",
+          "[dem][laws]") {
   const TangentialSpring law{{10.0}};
   // Turns of 1e-6 rad (a typical step), 3e-3 rad (q ≈ 1e-5, where the series hands over to
   // the square root) and 1e-2 rad: the rotated spring lies in the plane with its old length.
@@ -99,7 +101,8 @@ TEST_CASE("a small turn of the contact keeps the spring's length to round-off (s
   }
 }
 
-TEST_CASE("rolling torque: μ_r R* F_n against the rolling spin, never reversing it", "[dem][laws]") {
+TEST_CASE("rolling torque: μ_r R* F_n against the rolling spin, never reversing it",
+          "[dem][laws]") {
   const RollingModelA law{{0.1}};
   const Vec3 n(0, 0, -1);
   // Fast spin: the full torque, torsion (spin about n) ignored.

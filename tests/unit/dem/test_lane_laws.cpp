@@ -5,10 +5,9 @@
 // lane vectors of two (SSE2) or four (AVX2) contacts it must give, lane by lane, the bits of
 // the same law evaluated on one contact in doubles, on both sides of every branch (a lane's
 // select must keep the side the scalar code takes).
-#include <catch2/catch.hpp>
-
 #include <algorithm>
 #include <bit>
+#include <catch2/catch.hpp>
 #include <cstdint>
 #include <numbers>
 #include <vector>
@@ -47,7 +46,8 @@ struct Laws {
 
 // The laws on L::width contacts at once, one per lane, for normal law N.
 template <class L, class N>
-BEADPACK_LANE_INLINE void on_lanes(const N& normal, const Laws& laws, const Input* in, Output* out) {
+BEADPACK_LANE_INLINE void on_lanes(const N& normal, const Laws& laws, const Input* in,
+                                   Output* out) {
   using D = typename L::D;
   const auto num = [&](auto field) BEADPACK_LANE_LAMBDA {
     return lanes::load<L>([&](int l) BEADPACK_LANE_LAMBDA { return field(in[l]); });
@@ -65,8 +65,8 @@ BEADPACK_LANE_INLINE void on_lanes(const N& normal, const Laws& laws, const Inpu
   const lanes::V<D> n = vec(&Input::n);
   lanes::V<D> shear = vec(&Input::shear);
   const lanes::V<D> ft = laws.tangential.evaluate(shear, n, vec(&Input::v_t), nr, laws.dt);
-  const lanes::V<D> roll =
-      laws.rolling.evaluate_stepped(n, vec(&Input::w_rel), k.r_eff, nr.force, k.spin_step, k.inv_spin_step);
+  const lanes::V<D> roll = laws.rolling.evaluate_stepped(n, vec(&Input::w_rel), k.r_eff, nr.force,
+                                                         k.spin_step, k.inv_spin_step);
   for (int l = 0; l < L::width; ++l) {
     out[l].nr = {nr.force[l], nr.k_t[l], nr.gamma_t[l]};
   }
@@ -82,7 +82,8 @@ void sse2_lanes(const N& normal, const Laws& laws, const Input* in, Output* out)
 // Compiled as the solver's AVX2 kernel is (target avx2, no FMA); called only where the CPU
 // has AVX2.
 template <class N>
-[[gnu::target("avx2")]] void avx2_lanes(const N& normal, const Laws& laws, const Input* in, Output* out) {
+[[gnu::target("avx2")]] void avx2_lanes(const N& normal, const Laws& laws, const Input* in,
+                                        Output* out) {
   on_lanes<lanes::Avx2>(normal, laws, in, out);
 }
 
@@ -93,18 +94,21 @@ Output one_at_a_time(const N& normal, const Laws& laws, const Input& c) {
   o.nr = normal.evaluate(c.k, c.overlap, c.rate);
   o.shear = c.shear;
   o.ft = laws.tangential.evaluate(o.shear, c.n, c.v_t, o.nr, laws.dt);
-  o.roll = laws.rolling.evaluate_stepped(c.n, c.w_rel, c.k.r_eff, o.nr.force, c.k.spin_step, c.k.inv_spin_step);
+  o.roll = laws.rolling.evaluate_stepped(c.n, c.w_rel, c.k.r_eff, o.nr.force, c.k.spin_step,
+                                         c.k.inv_spin_step);
   return o;
 }
 
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
 bool same_bits(const Vec3& a, const Vec3& b) {
   return same_bits(a.x(), b.x()) && same_bits(a.y(), b.y()) && same_bits(a.z(), b.z());
 }
 bool same_bits(const Output& a, const Output& b) {
   return same_bits(a.nr.force, b.nr.force) && same_bits(a.nr.k_t, b.nr.k_t) &&
-         same_bits(a.nr.gamma_t, b.nr.gamma_t) && same_bits(a.shear, b.shear) && same_bits(a.ft, b.ft) &&
-         same_bits(a.roll, b.roll);
+         same_bits(a.nr.gamma_t, b.nr.gamma_t) && same_bits(a.shear, b.shear) &&
+         same_bits(a.ft, b.ft) && same_bits(a.roll, b.roll);
 }
 
 // Bead pairs of 1 mm radius (1660 kg/m³, the paper's NaCl) at dt = 1 µs, cycling through the
@@ -130,12 +134,20 @@ std::vector<Input> contacts(const N& normal, int count) {
     const Vec3 t = c.n.cross(Vec3(rng.normal(), rng.normal(), rng.normal())).normalized();
     const double s = rng.uniform(0.0, 2e-6);
     switch (i % 3) {
-      case 0: c.shear = Vec3::Zero(); break;
-      case 1: c.shear = t * s + c.n * (1e-4 * s); break;
-      default: c.shear = t * s + c.n * (0.3 * s); break;
+      case 0:
+        c.shear = Vec3::Zero();
+        break;
+      case 1:
+        c.shear = t * s + c.n * (1e-4 * s);
+        break;
+      default:
+        c.shear = t * s + c.n * (0.3 * s);
+        break;
     }
     c.v_t = c.n.cross(Vec3(rng.normal(), rng.normal(), rng.normal())) * rng.uniform(0.0, 0.05);
-    c.w_rel = (i % 5 == 0) ? Vec3(Vec3::Zero()) : Vec3(Vec3(rng.normal(), rng.normal(), rng.normal()) * rng.uniform(0.0, 0.1));
+    c.w_rel = (i % 5 == 0)
+                  ? Vec3(Vec3::Zero())
+                  : Vec3(Vec3(rng.normal(), rng.normal(), rng.normal()) * rng.uniform(0.0, 0.1));
     out.push_back(c);
   }
   return out;
@@ -190,8 +202,9 @@ Laws laws_of(const Material& m) {
 
 }  // namespace
 
-TEST_CASE("Hertz, tangential and rolling laws on 2 and 4 lanes give the bits of one contact at a time",
-          "[dem][laws][lanes]") {
+TEST_CASE(
+    "Hertz, tangential and rolling laws on 2 and 4 lanes give the bits of one contact at a time",
+    "[dem][laws][lanes]") {
   Material m;
   m.youngs_modulus = 1.0e7;
   m.friction = 0.3;
@@ -200,8 +213,9 @@ TEST_CASE("Hertz, tangential and rolling laws on 2 and 4 lanes give the bits of 
   check_lanes(laws.hertz, laws);
 }
 
-TEST_CASE("linear, tangential and rolling laws on 2 and 4 lanes give the bits of one contact at a time",
-          "[dem][laws][lanes]") {
+TEST_CASE(
+    "linear, tangential and rolling laws on 2 and 4 lanes give the bits of one contact at a time",
+    "[dem][laws][lanes]") {
   Material m;
   m.normal_model = Material::NormalModel::Linear;
   m.stiffness = 1.0e3;

@@ -4,7 +4,6 @@
 // run_dem end to end on a small pour: the scene checks that refuse what dem does not model,
 // and the health of the packing it returns.
 #include <catch2/catch.hpp>
-
 #include <string>
 
 #include "DemFixtures.hpp"
@@ -45,7 +44,8 @@ TEST_CASE("dem refuses dt_factor 1.0 naming the key and the limit, unless allowe
   s.dem.dt_factor = 1.0;
   SilentProgress quiet;
   REQUIRE_THROWS_AS(run_dem(s, 1, quiet), InputError);
-  REQUIRE_THROWS_WITH(run_dem(s, 1, quiet), Contains("dem.dt_factor = 1") && Contains("stable limit"));
+  REQUIRE_THROWS_WITH(run_dem(s, 1, quiet),
+                      Contains("dem.dt_factor = 1") && Contains("stable limit"));
   // allow_unstable lets it through the check (the run itself then blows up: a RunError).
   s.dem.allow_unstable = true;
   s.dem.max_time = 0.01;

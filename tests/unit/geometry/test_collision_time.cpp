@@ -121,7 +121,8 @@ TEST_CASE("a growing sphere meets the cylinder wall (2-D root)", "[geometry][col
   }
 }
 
-TEST_CASE("inner collision time in 3-D (a sphere leaving its neighbourhood)", "[geometry][collision]") {
+TEST_CASE("inner collision time in 3-D (a sphere leaving its neighbourhood)",
+          "[geometry][collision]") {
   // Sphere at the centre of a ball: leaves when |v| t = rho0 − h t.
   REQUIRE_THAT(inner_collision_time(Vec3::Zero(), Vec3(0.6, 0, 0.8), 2.0, 0.5),
                WithinRel(2.0 / 1.5, tol::round_off));
@@ -130,5 +131,6 @@ TEST_CASE("inner collision time in 3-D (a sphere leaving its neighbourhood)", "[
                WithinRel(std::sqrt(8.0), tol::round_off));
   // Already past the boundary while moving out: now.
   REQUIRE(inner_collision_time(Vec3(2.0, 0, 0), Vec3(1, 0, 0), 2.0, 0.0) == 0.0);
-  REQUIRE_THAT(inner_collision_time(Vec3::Zero(), Vec3::Zero(), 1.0, 0.25), WithinAbs(4.0, tol::round_off));
+  REQUIRE_THAT(inner_collision_time(Vec3::Zero(), Vec3::Zero(), 1.0, 0.25),
+               WithinAbs(4.0, tol::round_off));
 }

@@ -25,8 +25,8 @@ namespace {
 /// Spheres of diameter factor `a` (every `large_every`-th one `a_large`) on a jittered cubic
 /// lattice of `side`³ sites filling a periodic box at packing fraction `phi` (s = 1), with
 /// Maxwell velocities at kT = 1 and zero momentum.
-LsState lattice_state(int side, double phi, std::uint64_t seed, double a = 1.0, double a_large = 1.0,
-                      int large_every = 0) {
+LsState lattice_state(int side, double phi, std::uint64_t seed, double a = 1.0,
+                      double a_large = 1.0, int large_every = 0) {
   LsState s;
   const int n = side * side * side;
   double solid = 0.0;
@@ -71,10 +71,12 @@ double min_gap_rel(const LsEngine& engine) {
     for (std::size_t j = i + 1; j < s.particles.size(); ++j) {
       Vec3 d = s.particles[j].x - s.particles[i].x;
       for (int a = 0; a < 3; ++a) {
-        if (s.bounds.periodic[static_cast<std::size_t>(a)] && !s.bounds.cylinder) d[a] -= l[a] * std::round(d[a] / l[a]);
+        if (s.bounds.periodic[static_cast<std::size_t>(a)] && !s.bounds.cylinder)
+          d[a] -= l[a] * std::round(d[a] / l[a]);
       }
       const double sigma = 0.5 * (engine.diameter(i) + engine.diameter(j));
-      worst = std::min(worst, (d.norm() - sigma) / std::min(engine.diameter(i), engine.diameter(j)));
+      worst =
+          std::min(worst, (d.norm() - sigma) / std::min(engine.diameter(i), engine.diameter(j)));
     }
   }
   return worst;
@@ -86,7 +88,8 @@ TEST_CASE("ls engine: momentum is conserved to round-off in a periodic box", "[l
   LsState s = lattice_state(8, 0.35, 7);
   s.growth_rate = 0.05;
   LsControl control;
-  control.rescale_tolerance = 0.0;  // rescaling conserves momentum too, but test the collisions alone
+  control.rescale_tolerance =
+      0.0;  // rescaling conserves momentum too, but test the collisions alone
   LsEngine engine(s, control);
   const Vec3 p0 = engine.momentum();
   REQUIRE(p0.norm() < 1e-12);
@@ -257,12 +260,12 @@ TEST_CASE("ls engine: spheres growing in a cylinder stay inside and apart", "[ls
 TEST_CASE("ls engine: the contact scan equals a scalar loop over pair_collision_time bit for bit",
           "[ls][engine]") {
   // The event loop finds a sphere's earliest contact with earliest_contact (four
-  // records at a time, transposed in registers, in each instruction set this CPU has); geometry's pair_collision_time is the tested exact
-  // root. The scan must give the same time, bit for bit, and the same neighbour (the first
-  // in the row of equal times) as a scalar loop over that function with the minimum image
-  // done as the engine does it — over rows of every length mod 4, closing, receding,
-  // grazing, missing, overlapping pairs, pairs brought back by the growth, neighbours at
-  // older local times, across periodic faces and with a non-periodic axis.
+  // records at a time, transposed in registers, in each instruction set this CPU has); geometry's
+  // pair_collision_time is the tested exact root. The scan must give the same time, bit for bit,
+  // and the same neighbour (the first in the row of equal times) as a scalar loop over that
+  // function with the minimum image done as the engine does it — over rows of every length mod 4,
+  // closing, receding, grazing, missing, overlapping pairs, pairs brought back by the growth,
+  // neighbours at older local times, across periodic faces and with a non-periodic axis.
   Rng rng(21);
   const double box[3] = {7.0, 6.5, 8.0};
   const bool periodic[3] = {true, true, false};
@@ -285,7 +288,8 @@ TEST_CASE("ls engine: the contact scan equals a scalar loop over pair_collision_
       ++ties;
     }
     const LsParticle& me = particles[0];
-    ScanFrame frame{0.3, rng.uniform(0.9, 1.1), trial % 4 == 0 ? 0.0 : rng.uniform(0.0, 0.2), {}, {}};
+    ScanFrame frame{
+        0.3, rng.uniform(0.9, 1.1), trial % 4 == 0 ? 0.0 : rng.uniform(0.0, 0.2), {}, {}};
     for (int k = 0; k < 3; ++k) {
       frame.length[k] = box[k];
       frame.inverse_length[k] = periodic[k] ? 1.0 / box[k] : 0.0;
@@ -320,17 +324,20 @@ TEST_CASE("ls engine: the contact scan equals a scalar loop over pair_collision_
     if (expected_index < count) ++hits;
     for (const ScanIsa isa : {ScanIsa::Baseline, ScanIsa::Avx2}) {
       if (!scan_isa_available(isa)) continue;
-      const ScanResult got = earliest_contact(particles.data(), row.data(), count, subject, frame, isa);
+      const ScanResult got =
+          earliest_contact(particles.data(), row.data(), count, subject, frame, isa);
       REQUIRE(got.index == expected_index);
-      REQUIRE(std::bit_cast<std::uint64_t>(got.time + 0.0) == std::bit_cast<std::uint64_t>(expected_time + 0.0));
+      REQUIRE(std::bit_cast<std::uint64_t>(got.time + 0.0) ==
+              std::bit_cast<std::uint64_t>(expected_time + 0.0));
     }
   }
   REQUIRE(hits > 5000);
   REQUIRE(ties > 1000);
 }
 
-TEST_CASE("ls engine: in a walled box the pressure includes the walls and equals the wall momentum flux",
-          "[ls][engine]") {
+TEST_CASE(
+    "ls engine: in a walled box the pressure includes the walls and equals the wall momentum flux",
+    "[ls][engine]") {
   // Dilute hard spheres (no growth) in a box with six walls. The pressure on the walls,
   // measured directly as the momentum they take per unit area and time, gives p_wall =
   // P V/(N kT); by the virial theorem the engine's collision virial with the wall term
@@ -353,7 +360,8 @@ TEST_CASE("ls engine: in a walled box the pressure includes the walls and equals
   const double volume = l.x() * l.y() * l.z();
   const double area = 2.0 * (l.x() * l.y() + l.y() * l.z() + l.z() * l.x());
   auto now = [&] { return engine.state().elapsed + engine.state().time; };
-  while (engine.state().collisions < static_cast<std::int64_t>(50 * n)) engine.run(1000);  // lose the lattice
+  while (engine.state().collisions < static_cast<std::int64_t>(50 * n))
+    engine.run(1000);  // lose the lattice
   const double t0 = now();
   const double j0 = engine.state().wall_impulse;
   double pressure_sum = 0.0;
@@ -374,8 +382,10 @@ TEST_CASE("ls engine: in a walled box the pressure includes the walls and equals
   const double p_wall = flux * volume / (n * kt);
   const double p_virial = pressure_sum / windows;
   const double side = std::cbrt(volume);
-  const double expected = side / (side - 1.0) * (1.0 + 4.0 * phi * std::pow(side / (side - 1.0), 3));  // r = 1/2
-  INFO("phi " << phi << ": p from the wall flux " << p_wall << ", collision virial " << p_virial << ", estimate " << expected);
+  const double expected =
+      side / (side - 1.0) * (1.0 + 4.0 * phi * std::pow(side / (side - 1.0), 3));  // r = 1/2
+  INFO("phi " << phi << ": p from the wall flux " << p_wall << ", collision virial " << p_virial
+              << ", estimate " << expected);
   REQUIRE_THAT(p_virial, WithinRel(p_wall, 0.025));
   REQUIRE_THAT(p_wall, WithinRel(expected, 0.02));
 }

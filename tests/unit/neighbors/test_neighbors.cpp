@@ -160,6 +160,7 @@ TEST_CASE("grid entries moved by remove and insert are found where they are now,
       if (present[j] && d.minimum_image(x[j] - p).norm() < rp + r[j]) REQUIRE(found.count(j) == 1);
     }
   }
-  const auto absent = static_cast<std::uint32_t>(std::find(present.begin(), present.end(), false) - present.begin());
+  const auto absent = static_cast<std::uint32_t>(std::find(present.begin(), present.end(), false) -
+                                                 present.begin());
   REQUIRE_THROWS_AS(grid.remove(absent), std::logic_error);
 }

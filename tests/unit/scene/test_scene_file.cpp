@@ -17,7 +17,8 @@ using Catch::Matchers::WithinRel;
 namespace {
 // The smallest valid scene; each bad case below changes one thing.
 const std::string base_scene =
-    test::paper_binary_scene_opening("t", 0.035, 0.12, "{ distribution = \"uniform\", min = 0.5e-3, max = 1.0e-3 }") +
+    test::paper_binary_scene_opening("t", 0.035, 0.12,
+                                     "{ distribution = \"uniform\", min = 0.5e-3, max = 1.0e-3 }") +
     R"([composition]
 volume_fractions = { L = 0.75, S = 0.25 }
 count = 5000
@@ -80,24 +81,26 @@ TEST_CASE("a scene written back out parses to the same Scene", "[scene]") {
   s.dem.dt_factor = 0.1 / 3.0;  // a value with no short decimal form
   const Scene back = parse_scene(scene_to_toml(s), "written.toml");
   REQUIRE(back == s);
-  Scene box = parse_scene(replace(base_scene, "shape = \"cylinder\"\ndiameter = 0.035\nheight = 0.12",
-                                  "shape = \"box\"\nsize = [0.02, 0.03, 0.05]\nperiodic = [true, false, false]"),
-                          "box.toml");
+  Scene box = parse_scene(
+      replace(base_scene, "shape = \"cylinder\"\ndiameter = 0.035\nheight = 0.12",
+              "shape = \"box\"\nsize = [0.02, 0.03, 0.05]\nperiodic = [true, false, false]"),
+      "box.toml");
   REQUIRE(parse_scene(scene_to_toml(box), "written.toml") == box);
 }
 
 TEST_CASE("set overrides (--set) change keys with the same validation", "[scene]") {
-  const Scene s = parse_scene(base_scene, "ok.toml",
-                              {"material.friction=0.4", "container.diameter=0.018",
-                               "ls.boundary=periodic", "species.S.density=2000",
-                               "analysis.capillary.pressure=1e5"});
+  const Scene s =
+      parse_scene(base_scene, "ok.toml",
+                  {"material.friction=0.4", "container.diameter=0.018", "ls.boundary=periodic",
+                   "species.S.density=2000", "analysis.capillary.pressure=1e5"});
   REQUIRE(s.material->friction == 0.4);
   REQUIRE(s.container.diameter == 0.018);
   REQUIRE(s.ls.boundary == LsSettings::Boundary::Periodic);
   REQUIRE(s.species[1].density == 2000.0);
   REQUIRE(s.analysis.capillary.pressure == 1e5);
   REQUIRE_THAT(error_of(base_scene, {"material.restitution=0"}), Contains("material.restitution"));
-  REQUIRE_THAT(error_of(base_scene, {"material.fricton=0.2"}), Contains("did you mean \"material.friction\""));
+  REQUIRE_THAT(error_of(base_scene, {"material.fricton=0.2"}),
+               Contains("did you mean \"material.friction\""));
   REQUIRE_THAT(error_of(base_scene, {"nonsense"}), Contains("section.key=value"));
 }
 
@@ -113,12 +116,16 @@ TEST_CASE("bad scenes are refused with the offending key in the message", "[scen
       {"diameter = 0.035", "diameter = inf", "container.diameter"},
       {"diameter = 0.035", "diameter = \"wide\"", "container.diameter"},
       {"height = 0.12", "heigth = 0.12", "container.heigth"},
-      {"density = 1660.0\ndiameter = { distribution = \"normal\"", "density = 0\ndiameter = { distribution = \"normal\"", "species[0].density"},
+      {"density = 1660.0\ndiameter = { distribution = \"normal\"",
+       "density = 0\ndiameter = { distribution = \"normal\"", "species[0].density"},
       {"min = 2.0e-3, max = 2.5e-3", "min = 2.6e-3, max = 2.5e-3", "species[0].diameter.min"},
-      {"distribution = \"normal\"", "distribution = \"lognormal\"", "species[0].diameter.distribution"},
+      {"distribution = \"normal\"", "distribution = \"lognormal\"",
+       "species[0].diameter.distribution"},
       {"mean = 2.25e-3, sd = 0.11e-3", "mean = 2.25e-3, sd = -0.11e-3", "species[0].diameter.sd"},
-      {"volume_fractions = { L = 0.75, S = 0.25 }", "volume_fractions = { L = 0.75, S = 0.2 }", "composition.volume_fractions"},
-      {"volume_fractions = { L = 0.75, S = 0.25 }", "volume_fractions = { L = 0.75, M = 0.25 }", "composition.volume_fractions.M"},
+      {"volume_fractions = { L = 0.75, S = 0.25 }", "volume_fractions = { L = 0.75, S = 0.2 }",
+       "composition.volume_fractions"},
+      {"volume_fractions = { L = 0.75, S = 0.25 }", "volume_fractions = { L = 0.75, M = 0.25 }",
+       "composition.volume_fractions.M"},
       {"count = 5000", "count = 0", "composition.count"},
       {"count = 5000", "count = 2.5", "composition.count"},
       {"count = 5000", "", "composition.count"},
@@ -132,12 +139,15 @@ TEST_CASE("bad scenes are refused with the offending key in the message", "[scen
       {"restitution = 0.5", "restitution = 0.5\n[dem]\nallow_unstable = 1", "dem.allow_unstable"},
       {"restitution = 0.5", "restitution = 0.5\n[ls]\nboundary = \"walls\"", "ls.boundary"},
       {"restitution = 0.5", "restitution = 0.5\n[deposition]\ntrials = 0", "deposition.trials"},
-      {"restitution = 0.5", "restitution = 0.5\n[ls]\ninitial_fraction = 0.5", "ls.initial_fraction"},
+      {"restitution = 0.5", "restitution = 0.5\n[ls]\ninitial_fraction = 0.5",
+       "ls.initial_fraction"},
       {"restitution = 0.5", "restitution = 0.5\n[ls]\nmax_pressure = 0.5", "ls.max_pressure"},
       {"restitution = 0.5", "restitution = 0.5\n[analysis]\ngap = -1e-6", "analysis.gap"},
-      {"restitution = 0.5", "restitution = 0.5\n[analysis]\ncapillary = { contact_angle = 200.0 }", "analysis.capillary.contact_angle"},
+      {"restitution = 0.5", "restitution = 0.5\n[analysis]\ncapillary = { contact_angle = 200.0 }",
+       "analysis.capillary.contact_angle"},
       {"restitution = 0.5", "restitution = 0.5\n[fluid]\nviscosity = 1e-3", "fluid"},
-      {"diameter = 0.035", "diameter = 0.002", "species[0].diameter"},  // bead wider than the vessel
+      {"diameter = 0.035", "diameter = 0.002",
+       "species[0].diameter"},  // bead wider than the vessel
       {"name = \"S\"", "name = \"L\"", "species[1].name"},
   };
   for (const auto& c : cases) {

@@ -4,10 +4,9 @@
 // Bit-identical trajectories: whatever the neighbour-list rebuild schedule (the tangential
 // springs are handed over across rebuilds), whatever the thread count, and across reruns of
 // one seed.
-#include <catch2/catch.hpp>
-
 #include <omp.h>
 
+#include <catch2/catch.hpp>
 #include <vector>
 
 #include "../../unit/dem/DemFixtures.hpp"
@@ -50,8 +49,8 @@ DemSolver pile(bool periodic_x, bool rebuild_every_step, bool threaded, int pair
       for (int i = 0; i < 4; ++i) {
         const Vec3 x(0.0015 + 0.003 * i + rng.uniform(-2e-4, 2e-4),
                      0.0015 + 0.003 * j + rng.uniform(-2e-4, 2e-4), 0.0015 + 0.0026 * k);
-        s.add(x, Vec3(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.3, 0.1)), rng.uniform(1.0e-3, 1.25e-3),
-              density, 0);
+        s.add(x, Vec3(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.3, 0.1)),
+              rng.uniform(1.0e-3, 1.25e-3), density, 0);
       }
     }
   }
@@ -87,7 +86,8 @@ TEST_CASE("tangential history survives neighbour-list rebuilds", "[dem][validati
   REQUIRE(same_state(lazy, eager));
 }
 
-TEST_CASE("1 and 2 threads give bit-identical trajectories (closed and periodic box)", "[dem][validation]") {
+TEST_CASE("1 and 2 threads give bit-identical trajectories (closed and periodic box)",
+          "[dem][validation]") {
   for (bool periodic : {false, true}) {
     omp_set_num_threads(1);
     DemSolver one = pile(periodic, false, true);
@@ -100,8 +100,9 @@ TEST_CASE("1 and 2 threads give bit-identical trajectories (closed and periodic 
   }
 }
 
-TEST_CASE("contacts two and four at a time (SSE2, AVX2 lanes) give the bits of the one-at-a-time kernel",
-          "[dem][validation]") {
+TEST_CASE(
+    "contacts two and four at a time (SSE2, AVX2 lanes) give the bits of the one-at-a-time kernel",
+    "[dem][validation]") {
   // Every lane does the scalar kernel's IEEE operations in its order, so the trajectories
   // agree exactly, sliding and rolling caps included (a lane's select must pick the branch
   // the scalar code takes), on one thread and on two. On a CPU without AVX2, 4 lanes run as 2.

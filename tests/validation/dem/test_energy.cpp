@@ -7,7 +7,6 @@
 // quantity the Störmer–Verlet scheme conserves exactly for a linear force (Hairer, Lubich &
 // Wanner, Geometric Numerical Integration, 2006, §I.1.4).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <vector>
 
@@ -102,7 +101,8 @@ Material elastic_material(Material::NormalModel law) {
 
 }  // namespace
 
-TEST_CASE("elastic frictionless beads conserve energy to 1e-4 over 1e5 steps", "[dem][validation]") {
+TEST_CASE("elastic frictionless beads conserve energy to 1e-4 over 1e5 steps",
+          "[dem][validation]") {
   REQUIRE(drift_over(elastic_material(Material::NormalModel::Hertz), 100000) < 1e-4);
   REQUIRE(drift_over(elastic_material(Material::NormalModel::Linear), 100000) < 1e-4);
 }

@@ -5,7 +5,6 @@
 // linear spring–dashpot t_c = π/ω_d and e exact; Hertz t_c = 3.218 (m*/K)^{2/5} v^{−1/5}
 // undamped (Johnson, Contact Mechanics 1985, §11.4), and the scene's restitution when damped.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <numbers>
 
@@ -103,27 +102,32 @@ TEST_CASE("linear sphere–sphere impact: t_c = π/ω_d and restitution e", "[de
     const Impact i = impact(linear(e), 0.5, false);
     const double xi = linear_damping_ratio(e);
     const double omega = std::sqrt(2.0e3 / (0.5 * mass));
-    REQUIRE_THAT(i.duration, WithinRel(std::numbers::pi / (omega * std::sqrt(1 - xi * xi)), impact_tol));
+    REQUIRE_THAT(i.duration,
+                 WithinRel(std::numbers::pi / (omega * std::sqrt(1 - xi * xi)), impact_tol));
     REQUIRE_THAT(i.restitution, WithinRel(e, impact_tol));
   }
 }
 
-TEST_CASE("linear sphere–base impact: t_c = π/ω_d with m* = m and restitution e", "[dem][validation]") {
+TEST_CASE("linear sphere–base impact: t_c = π/ω_d with m* = m and restitution e",
+          "[dem][validation]") {
   const double mass = test::sphere_mass(density, radius);
   const Impact i = impact(linear(0.5), 0.5, true);
   const double xi = linear_damping_ratio(0.5);
-  REQUIRE_THAT(i.duration, WithinRel(std::numbers::pi / (std::sqrt(2.0e3 / mass) * std::sqrt(1 - xi * xi)),
-                                     impact_tol));
+  REQUIRE_THAT(
+      i.duration,
+      WithinRel(std::numbers::pi / (std::sqrt(2.0e3 / mass) * std::sqrt(1 - xi * xi)), impact_tol));
   REQUIRE_THAT(i.restitution, WithinRel(0.5, impact_tol));
 }
 
-TEST_CASE("Hertz sphere–sphere impact: closed-form duration when elastic, e when damped", "[dem][validation]") {
+TEST_CASE("Hertz sphere–sphere impact: closed-form duration when elastic, e when damped",
+          "[dem][validation]") {
   const double mass = test::sphere_mass(density, radius);
   const double y_eff = 1.0e7 / (2.0 * (1.0 - 0.09));
   for (double v0 : {0.2, 1.0}) {
     const Impact elastic = impact(hertz(1.0), v0, false);
-    REQUIRE_THAT(elastic.duration,
-                 WithinRel(hertz_duration_closed_form(0.5 * mass, 0.5 * radius, y_eff, 2 * v0), impact_tol));
+    REQUIRE_THAT(
+        elastic.duration,
+        WithinRel(hertz_duration_closed_form(0.5 * mass, 0.5 * radius, y_eff, 2 * v0), impact_tol));
     REQUIRE_THAT(elastic.restitution, WithinRel(1.0, impact_tol));
     // Speed-independent restitution (Tsuji's δ^{1/4} damping), at 0.2 and 1 m/s alike.
     const Impact damped = impact(hertz(0.5), v0, false);
@@ -136,7 +140,8 @@ TEST_CASE("Hertz sphere–base impact: R* = r, m* = m", "[dem][validation]") {
   const double mass = test::sphere_mass(density, radius);
   const double y_eff = 1.0e7 / (2.0 * (1.0 - 0.09));
   const Impact elastic = impact(hertz(1.0), 0.7, true);
-  REQUIRE_THAT(elastic.duration, WithinRel(hertz_duration_closed_form(mass, radius, y_eff, 0.7), impact_tol));
+  REQUIRE_THAT(elastic.duration,
+               WithinRel(hertz_duration_closed_form(mass, radius, y_eff, 0.7), impact_tol));
   const Impact damped = impact(hertz(0.3), 0.7, true);
   REQUIRE_THAT(damped.restitution, WithinRel(0.3, impact_tol));
 }

@@ -7,7 +7,6 @@
 // it rolls without slipping at a = 5/7 g sin θ; rolling on a flat base against μ_r it stops
 // after d = 7 v0² / (10 μ_r g) (model A: a = −5/7 μ_r g while rolling without slip).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <numbers>
 
@@ -56,9 +55,7 @@ DemSolver on_slope(const Material& m, double theta, const Vec3& v0 = Vec3::Zero(
   return solver;
 }
 
-std::int64_t steps_for(const DemSolver& s, double t) {
-  return std::llround(t / s.config().dt);
-}
+std::int64_t steps_for(const DemSolver& s, double t) { return std::llround(t / s.config().dt); }
 
 // Acceleration along x between t1 and t2 (velocities are half-step, their difference is not).
 double acceleration(DemSolver& s, double t1, double t2) {

@@ -144,7 +144,8 @@ TEST_CASE("every sphere off the base rests on at least three supports holding it
   CHECK(off_base > p.size() / 2);
 }
 
-TEST_CASE("same seed, same packing, and another seed, another packing", "[deposition][validation]") {
+TEST_CASE("same seed, same packing, and another seed, another packing",
+          "[deposition][validation]") {
   SilentProgress quiet;
   Scene scene = box_scene(2000, 10.0, 0.25);
   const RunResult a = run_deposition(scene, 11, quiet);

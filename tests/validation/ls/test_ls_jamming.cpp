@@ -22,7 +22,8 @@ Scene periodic_scene(std::size_t count, double growth_rate, double small_fractio
   s.name = "ls-validation";
   s.container = Container::box(Vec3(0.1, 0.1, 0.1), {true, true, true});
   if (small_fraction > 0.0) {
-    s.species = {{"L", 2000.0, SizeDistribution::fixed(3.0e-3)}, {"S", 2000.0, SizeDistribution::fixed(1.0e-3)}};
+    s.species = {{"L", 2000.0, SizeDistribution::fixed(3.0e-3)},
+                 {"S", 2000.0, SizeDistribution::fixed(1.0e-3)}};
     s.composition.volume_fractions = {1.0 - small_fraction, small_fraction};
   } else {
     s.species = {{"A", 2000.0, SizeDistribution::fixed(2.0e-3)}};
@@ -75,7 +76,8 @@ TEST_CASE("ls: monodisperse periodic N = 1000 jams at phi in [0.630, 0.650] at t
   REQUIRE(figure(run.info, "collisions") > 0);
   // The box was sized for φ = 0.3 at the nominal 2 mm: the beads grew by (φ_J/0.3)^(1/3).
   REQUIRE_THAT(figure(run.info, "final_mean_diameter"),
-               Catch::Matchers::WithinRel(2.0e-3 * std::cbrt(run.info.packing_fraction / 0.3), tol::geometry));
+               Catch::Matchers::WithinRel(2.0e-3 * std::cbrt(run.info.packing_fraction / 0.3),
+                                          tol::geometry));
 }
 
 TEST_CASE("ls: a slower growth gives a denser packing", "[ls][validation]") {
@@ -84,7 +86,8 @@ TEST_CASE("ls: a slower growth gives a denser packing", "[ls][validation]") {
   const RunResult slow = run_ls(periodic_scene(1000, 1e-2), 2, progress);
   check_hard_packing(fast);
   check_hard_packing(slow);
-  INFO("phi at 1e-1: " << fast.info.packing_fraction << ", at 1e-2: " << slow.info.packing_fraction);
+  INFO("phi at 1e-1: " << fast.info.packing_fraction
+                       << ", at 1e-2: " << slow.info.packing_fraction);
   REQUIRE(slow.info.packing_fraction > fast.info.packing_fraction + 0.003);
 }
 
@@ -118,7 +121,8 @@ TEST_CASE("ls: the same seed gives the same packing, another seed another", "[ls
   check_hard_packing(d);
 }
 
-TEST_CASE("ls: the container boundary packs the scene's cylinder near nominal size", "[ls][validation]") {
+TEST_CASE("ls: the container boundary packs the scene's cylinder near nominal size",
+          "[ls][validation]") {
   SilentProgress progress;
   Scene scene;
   scene.name = "ls-cylinder";
@@ -134,7 +138,8 @@ TEST_CASE("ls: the container boundary packs the scene's cylinder near nominal si
   REQUIRE(p.container.is_cylinder());
   REQUIRE(p.container.diameter == 0.02);
   // A vessel of 9 bead diameters jams well below the bulk φ_J (wall layers).
-  INFO("phi " << run.info.packing_fraction << ", mean d " << figure(run.info, "final_mean_diameter"));
+  INFO("phi " << run.info.packing_fraction << ", mean d "
+              << figure(run.info, "final_mean_diameter"));
   REQUIRE(run.info.packing_fraction > 0.55);
   REQUIRE(run.info.packing_fraction < 0.65);
   // The lid is placed for φ ≈ 0.62 at nominal size: the beads end within 5 % of it.
