@@ -7,9 +7,9 @@
 #   experiments/scripts/same_bits.sh BINARY OUT_DIR [--threads N]
 #
 # The set: quick.toml and paper-mono-18mm.toml with every method; the two 35 mm paper scenes
-# with deposition and ls, and with dem on 1500 (mono) and 1000 (binary) beads (the whole
-# pours take 22 min and more; a smaller bed in the same vessel runs every contact path, the
-# walls and insertion); quick.toml with ls in a periodic box. Seed 3 throughout (any seed would do; one is enough
+# with deposition and ls, and the mono one with dem on 1500 beads (the whole pours take 22 min
+# and more; a smaller bed in the same vessel runs every contact path, the walls and insertion;
+# quick.toml is the binary dem case); quick.toml with ls in a periodic box. Seed 3 throughout (any seed would do; one is enough
 # to see a changed trajectory, which diverges within a few steps).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -50,5 +50,4 @@ for s in paper-mono-35mm paper-binary-35mm-25; do
   run "$s" "$s.toml" ls
 done
 run paper-mono-35mm paper-mono-35mm.toml dem --set composition.count=1500
-run paper-binary-35mm-25 paper-binary-35mm-25.toml dem --set composition.count=1000
 echo "packed into $out"
