@@ -33,7 +33,7 @@ AnalysisResult analyze_packing(const Packing& packing, const AnalysisSettings& s
   out.capillary_radius = window_front_radius(settings);
   if (packing.size() == 0) throw InputError("the packing has no particles to analyse");
 
-  out.fractions = compute_packing_fractions(packing, region_inset(settings.sensor_inset));
+  out.fractions = compute_packing_fractions(packing, settings.sensor_inset);
   const Region& sensor = out.fractions.sensor_region;
 
   // Profiles: planes a quarter of the smallest diameter apart (at most 20000 of them).

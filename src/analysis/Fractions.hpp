@@ -3,16 +3,7 @@
 #pragma once
 
 // The packing fractions of the analysis: the one definition lives in geometry/PackingFractions
-// (the packers report their own figure with it); this adds the scene's settings.
+// (the packers report their own figure with it), and takes the scene's
+// analysis.sensor_inset as it is (core/RegionInset).
 
 #include "geometry/PackingFractions.hpp"
-#include "scene/Scene.hpp"
-
-namespace beadpack {
-
-/// The scene's analysis.sensor_inset as the geometry takes it.
-inline RegionInset region_inset(const AnalysisSettings::SensorInset& inset) {
-  return {inset.wall, inset.base, inset.top};
-}
-
-}  // namespace beadpack

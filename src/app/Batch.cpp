@@ -176,9 +176,9 @@ nlohmann::json summary_json(const stats::Summary& s) {
           {"median", s.median}};
 }
 
-nlohmann::json p_json(double p) {
-  if (p < 0.0) return nullptr;
-  return p;
+nlohmann::json p_json(const std::optional<double>& p) {
+  if (!p) return nullptr;
+  return *p;
 }
 
 }  // namespace beadpack::app

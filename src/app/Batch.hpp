@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,7 +65,7 @@ std::vector<BatchOutcome> run_batch(const std::vector<BatchJob>& jobs, unsigned 
 /// A summary as JSON: n, mean, sd, se, ci95 [low, high], min, max, median (null when n = 0).
 nlohmann::json summary_json(const stats::Summary& s);
 
-/// A p-value as JSON: null when undefined (< 0).
-nlohmann::json p_json(double p);
+/// A p-value as JSON: null when undefined.
+nlohmann::json p_json(const std::optional<double>& p);
 
 }  // namespace beadpack::app

@@ -101,8 +101,7 @@ int bench_analysis(const BenchOptions& options) {
   };
 
   Clock clock;
-  const PackingFractions f =
-      compute_packing_fractions(packing, region_inset(settings.sensor_inset));
+  const PackingFractions f = compute_packing_fractions(packing, settings.sensor_inset);
   row("fractions (exact sensor volume)", clock);
   clock = Clock{};
   const PlanarProfile profile = planar_profile(

@@ -7,6 +7,7 @@
 // REF.json as stats/Regress.hpp describes (Welch + KS, Holm–Bonferroni over all tests).
 // Exit 1 names each metric whose change is significant; bad or missing files exit 2.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -214,8 +215,8 @@ int regress_command(const RegressArgs& args) {
     std::cout << "CHANGED " << v->group << "/" << v->metric << ": "
               << stat_text(v->current.n, v->current.mean, v->current.sd) << " vs reference "
               << stat_text(v->reference.n, v->reference.mean, v->reference.sd) << "; " << v->test
-              << " p " << stats::format_short(v->welch_p);
-    if (v->ks_p >= 0.0) std::cout << ", KS p " << stats::format_short(v->ks_p);
+              << " p " << stats::format_short(v->welch_p.value_or(std::nan("")));
+    if (v->ks_p) std::cout << ", KS p " << stats::format_short(*v->ks_p);
     std::cout << ", Holm-adjusted p " << stats::format_short(v->adjusted_p) << "\n";
   }
   if (!args.quiet && !r.new_metrics.empty()) {

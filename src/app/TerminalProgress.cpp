@@ -48,16 +48,18 @@ void TerminalProgress::update(const ProgressState& s) {
     line += " " + short_number(s.done) + " " + s.unit;
   }
   char buffer[64];
-  if (s.simulated_time >= 0) {
-    std::snprintf(buffer, sizeof buffer, "  t=%.3fs", s.simulated_time);
+  if (s.simulated_time) {
+    std::snprintf(buffer, sizeof buffer, "  t=%.3fs", *s.simulated_time);
     line += buffer;
   }
-  if (s.max_speed >= 0) {
-    std::snprintf(buffer, sizeof buffer, "  vmax=%.2e m/s", s.max_speed);
+  if (s.max_speed) {
+    std::snprintf(buffer, sizeof buffer, "  vmax=%.2e m/s", *s.max_speed);
     line += buffer;
   }
   if (s.rate > 0) line += "  " + short_number(s.rate) + " " + s.rate_unit;
-  if (s.eta_s >= 0) line += "  ETA " + duration(s.eta_s);
+  // An estimate can come out negative or NaN (a settling window already run out, no
+  // simulated time yet): it says nothing then.
+  if (s.eta_s && *s.eta_s >= 0) line += "  ETA " + duration(*s.eta_s);
   std::fprintf(stderr, "\r\033[K%s", line.c_str());
   std::fflush(stderr);
   m_drawn = true;

@@ -2,21 +2,22 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <optional>
 #include <string>
 
 namespace beadpack {
 
 /// A snapshot of a long run, for whoever watches (a terminal line, a log, nothing).
 struct ProgressState {
-  std::string phase;           ///< "inserting", "settling", "compressing", ...
-  double done = 0.0;           ///< work done in `unit`s (particles in, spheres placed, ...)
-  double total = 0.0;          ///< total work in the same unit, 0 when unknown
-  std::string unit;            ///< "particles", "spheres", "events"
-  double simulated_time = -1;  ///< s, when the method has a clock (< 0: none)
-  double max_speed = -1;       ///< m/s, when the method has one (< 0: none)
-  double rate = 0.0;           ///< work per wall second, e.g. particle-steps/s
+  std::string phase;   ///< "inserting", "settling", "compressing", ...
+  double done = 0.0;   ///< work done in `unit`s (particles in, spheres placed, ...)
+  double total = 0.0;  ///< total work in the same unit, 0 when unknown
+  std::string unit;    ///< "particles", "spheres", "events"
+  std::optional<double> simulated_time;  ///< s, when the method has a clock
+  std::optional<double> max_speed;       ///< m/s, when the method has one
+  double rate = 0.0;                     ///< work per wall second, e.g. particle-steps/s
   std::string rate_unit;
-  double eta_s = -1;  ///< estimated wall seconds left (< 0: unknown)
+  std::optional<double> eta_s;  ///< estimated wall seconds left, when the method can tell
 };
 
 /// Observer of a run's progress. Packers call `update` at most a few times per second of

@@ -51,21 +51,35 @@ double SizeDistribution::smallest() const { return kind == Kind::Fixed ? value :
 double SizeDistribution::largest() const { return kind == Kind::Fixed ? value : max; }
 
 namespace {
-// Moments of the truncated normal by Simpson's rule on [min, max]: smooth integrand, 2000
-// intervals give ~1e-12 relative, far below any use of these figures (particle counts).
+// Raw moments <d> and <d³> of the normal truncated to [min, max], in closed form: with the
+// standardised limits α, β, the density φ and Z = Φ(β) − Φ(α), the moments of the
+// standardised variable follow by parts (yφ(y) = −φ'(y)) from m_0 = 1, m_1 = (φ(α) − φ(β))/Z:
+// m_k = (k − 1)·m_{k−2} + (α^{k−1}φ(α) − β^{k−1}φ(β))/Z. Z comes from the tail on the side of
+// the interval (erfc), so that an interval far in one tail keeps its digits. (It replaced
+// Simpson's rule on 2000 intervals, which agreed to ~1e-12 relative.)
 double truncated_normal_moment(const SizeDistribution& d, int power) {
-  const int n = 2000;
-  const double h = (d.max - d.min) / n;
-  double weight_sum = 0.0;
-  double moment_sum = 0.0;
-  for (int i = 0; i <= n; ++i) {
-    const double x = d.min + i * h;
-    const double z = (x - d.mean) / d.sd;
-    const double w = std::exp(-0.5 * z * z) * ((i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0));
-    weight_sum += w;
-    moment_sum += w * std::pow(x, power);
+  const double alpha = (d.min - d.mean) / d.sd;
+  const double beta = (d.max - d.mean) / d.sd;
+  const double root_half = std::numbers::sqrt2 / 2.0;
+  double z = 0.0;
+  if (alpha >= 0.0) {
+    z = 0.5 * (std::erfc(alpha * root_half) - std::erfc(beta * root_half));
+  } else if (beta <= 0.0) {
+    z = 0.5 * (std::erfc(-beta * root_half) - std::erfc(-alpha * root_half));
+  } else {
+    z = 0.5 * (std::erf(beta * root_half) - std::erf(alpha * root_half));
   }
-  return moment_sum / weight_sum;
+  const double inv_sqrt_2pi = std::numbers::inv_sqrtpi / std::numbers::sqrt2;
+  const double phi_a = inv_sqrt_2pi * std::exp(-0.5 * alpha * alpha);
+  const double phi_b = inv_sqrt_2pi * std::exp(-0.5 * beta * beta);
+  const double m1 = (phi_a - phi_b) / z;
+  const double mu = d.mean;
+  const double s = d.sd;
+  if (power == 1) return mu + s * m1;
+  const double m2 = 1.0 + (alpha * phi_a - beta * phi_b) / z;
+  const double m3 = 2.0 * m1 + (alpha * alpha * phi_a - beta * beta * phi_b) / z;
+  // <(μ + σY)³>
+  return mu * mu * mu + 3.0 * mu * mu * s * m1 + 3.0 * mu * s * s * m2 + s * s * s * m3;
 }
 }  // namespace
 

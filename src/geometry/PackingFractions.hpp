@@ -10,17 +10,10 @@
 #include <cstddef>
 
 #include "core/Packing.hpp"
+#include "core/RegionInset.hpp"
 #include "geometry/Region.hpp"
 
 namespace beadpack {
-
-/// How far the sensor region lies in from the wall, the base and the fill height, in
-/// largest-bead diameters (scene key analysis.sensor_inset).
-struct RegionInset {
-  double wall = 1.0;
-  double base = 2.0;
-  double top = 2.0;
-};
 
 /// The bed height: the mean top (z + r) of the top layer, the spheres whose top lies less
 /// than one largest diameter below the highest top, m (strictly less, so that the layer

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <boost/math/quadrature/gauss.hpp>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -50,38 +51,8 @@ double cap_below(double t, double r) {
   return pi * (r + t) * (r + t) * (2.0 * r - t) / 3.0;
 }
 
-// Gauss–Legendre nodes and weights on [0, 1], computed once by Newton's method.
-constexpr int gauss_order = 24;
-struct GaussRule {
-  std::array<double, gauss_order> node{};
-  std::array<double, gauss_order> weight{};
-  GaussRule() {
-    for (int i = 0; i < gauss_order; ++i) {
-      double x = std::cos(pi * (i + 0.75) / (gauss_order + 0.5));
-      double dp = 0.0;
-      for (int iter = 0; iter < 100; ++iter) {
-        double p0 = 1.0;
-        double p1 = x;
-        for (int k = 2; k <= gauss_order; ++k) {
-          const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-        dp = gauss_order * (x * p1 - p0) / (x * x - 1.0);
-        const double dx = p1 / dp;
-        x -= dx;
-        if (std::abs(dx) < 1e-16) break;
-      }
-      const auto u = static_cast<std::size_t>(i);
-      node[u] = 0.5 * (1.0 - x);
-      weight[u] = 1.0 / ((1.0 - x * x) * dp * dp);  // (2/((1−x²)p'²)) / 2 for [0, 1]
-    }
-  }
-};
-const GaussRule& gauss() {
-  static const GaussRule rule;
-  return rule;
-}
+// Gauss–Legendre of order 24 from Boost.Math (nodes and weights computed once, on first use).
+using GaussLegendre = boost::math::quadrature::gauss<double, 24>;
 
 // ∫ f over [a, b], split at `breaks`, each piece by Gauss–Legendre after z = a + (b − a)
 // (3u² − 2u³): the substitution flattens both ends, so the half-integer powers that slice
@@ -91,19 +62,15 @@ double integrate_pieces(F&& f, double a, double b, std::vector<double>& breaks) 
   breaks.push_back(a);
   breaks.push_back(b);
   std::sort(breaks.begin(), breaks.end());
-  const GaussRule& g = gauss();
   double total = 0.0;
   double lo = a;
   for (double next : breaks) {
     if (next <= lo) continue;
     if (next > b) next = b;
     const double len = next - lo;
-    double piece = 0.0;
-    for (std::size_t k = 0; k < static_cast<std::size_t>(gauss_order); ++k) {
-      const double u = g.node[k];
-      const double z = lo + len * u * u * (3.0 - 2.0 * u);
-      piece += g.weight[k] * 6.0 * u * (1.0 - u) * f(z);
-    }
+    const double piece = GaussLegendre::integrate(
+        [&](double u) { return 6.0 * u * (1.0 - u) * f(lo + len * u * u * (3.0 - 2.0 * u)); }, 0.0,
+        1.0);
     total += piece * len;
     lo = next;
     if (lo >= b) break;

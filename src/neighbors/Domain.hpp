@@ -10,6 +10,26 @@
 
 namespace beadpack {
 
+/// The integer nearest `x`, ties to even, without a branch or a libm call: adding and
+/// subtracting 1.5·2^52 rounds to an integer in IEEE double arithmetic (valid for |x| < 2^51;
+/// the build must not use -ffast-math, which would fold it away). `T` is double or a GCC
+/// vector of doubles (the lanes of packers/ls/ContactScan.cpp), the same operations in each.
+template <class T>
+[[gnu::always_inline]] inline T nearest_integer(T x) {
+  constexpr double magic = 6755399441055744.0;  // 1.5·2^52
+  return (x + magic) - magic;
+}
+
+/// One component of a separation brought to its nearest periodic image, d − L·n with n the
+/// integer nearest d·(1/L): the one minimum-image formula (Domain::minimum_image, the LS
+/// event loop, the LS contact scan's lanes). An `inverse_length` of 0 leaves d as it is (a
+/// non-periodic axis in a lane). Ties (d exactly half a period) go to n even; either image
+/// is as near.
+template <class T>
+[[gnu::always_inline]] inline T nearest_image(T d, double length, double inverse_length) {
+  return d - length * nearest_integer(d * inverse_length);
+}
+
 /// The axis-aligned region the neighbour search covers, with periodic axes. Spheres outside a
 /// non-periodic side are kept in the edge cells, so nothing is ever lost, only slower.
 struct Domain {
@@ -23,23 +43,35 @@ struct Domain {
   Vec3 length() const { return upper - lower; }
 
   /// The shortest image of a separation vector on periodic axes.
-  Vec3 minimum_image(Vec3 d) const {
+  Vec3 minimum_image(const Vec3& d) const { return minimum_image(d, length().cwiseInverse()); }
+  /// The same with 1/length() given, for a hot loop that keeps it (no division per call).
+  Vec3 minimum_image(Vec3 d, const Vec3& inverse_length) const {
     for (int a = 0; a < 3; ++a) {
       if (periodic[static_cast<std::size_t>(a)]) {
-        const double l = upper[a] - lower[a];
-        d[a] -= l * std::round(d[a] / l);
+        d[a] = nearest_image(d[a], upper[a] - lower[a], inverse_length[a]);
       }
     }
     return d;
   }
 
-  /// A position brought back into the primary cell on periodic axes.
-  Vec3 wrap(Vec3 x) const {
+  /// The shift by whole periods that brings `x` into the primary cell (0 on the other axes):
+  /// wrap(x) = x + wrap_shift(x). Apart, so that what moves with a sphere can move by it too.
+  Vec3 wrap_shift(const Vec3& x) const {
+    Vec3 shift = Vec3::Zero();
     for (int a = 0; a < 3; ++a) {
       if (periodic[static_cast<std::size_t>(a)]) {
         const double l = upper[a] - lower[a];
-        x[a] -= l * std::floor((x[a] - lower[a]) / l);
+        shift[a] = -(l * std::floor((x[a] - lower[a]) / l));
       }
+    }
+    return shift;
+  }
+
+  /// A position brought back into the primary cell on periodic axes.
+  Vec3 wrap(Vec3 x) const {
+    const Vec3 shift = wrap_shift(x);
+    for (int a = 0; a < 3; ++a) {
+      if (periodic[static_cast<std::size_t>(a)]) x[a] += shift[a];
     }
     return x;
   }

@@ -15,11 +15,11 @@ double AnalysisSettings::capillary_radius() const {
 
 double AnalysisSettings::contact_gap() const { return gap ? *gap : 2.0 * capillary_radius(); }
 
-int Scene::species_index(const std::string& n) const {
+std::optional<std::size_t> Scene::species_index(const std::string& n) const {
   for (std::size_t i = 0; i < species.size(); ++i) {
-    if (species[i].name == n) return static_cast<int>(i);
+    if (species[i].name == n) return i;
   }
-  return -1;
+  return std::nullopt;
 }
 
 double Scene::largest_diameter() const {

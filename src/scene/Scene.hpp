@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/Container.hpp"
+#include "core/RegionInset.hpp"
 #include "core/Species.hpp"
 
 namespace beadpack {
@@ -75,16 +76,10 @@ struct AnalysisSettings {
     double pressure = 0.9e5;        ///< Pa
     bool operator==(const Capillary&) const = default;
   };
-  struct SensorInset {
-    double wall = 1.0;  ///< largest-bead diameters
-    double base = 2.0;
-    double top = 2.0;
-    bool operator==(const SensorInset&) const = default;
-  };
   Capillary capillary;
   std::optional<double> gap;  ///< m; when absent, gap = 2 r_c from `capillary`
-  SensorInset sensor_inset;
-  int parking_trials = 20;  ///< random-sequential-adsorption trials for the parking number
+  RegionInset sensor_inset;   ///< largest-bead diameters
+  int parking_trials = 20;    ///< random-sequential-adsorption trials for the parking number
 
   /// r_c = 2σ|cosθ|/P, m.
   double capillary_radius() const;
@@ -106,8 +101,8 @@ struct Scene {
   LsSettings ls;
   AnalysisSettings analysis;
 
-  /// Index of the species called `name`, or -1.
-  int species_index(const std::string& name) const;
+  /// Index of the species called `name`; empty when there is none.
+  std::optional<std::size_t> species_index(const std::string& name) const;
   /// Largest diameter any bead can have, m.
   double largest_diameter() const;
   double smallest_diameter() const;

@@ -66,7 +66,7 @@ std::string format_short(double value) {
 }
 
 namespace {
-std::string p_text(double p) { return p < 0.0 ? "n/a" : format_short(p); }
+std::string p_text(const std::optional<double>& p) { return p ? format_short(*p) : "n/a"; }
 }  // namespace
 
 std::string comparison_markdown(const Comparison& c, const std::string& title) {

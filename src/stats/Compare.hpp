@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,16 +29,16 @@ struct MethodSamples {
 
 /// One method against the reference method on one metric.
 struct Difference {
-  double difference = 0.0;  ///< mean(method) − mean(reference), in the metric's unit
-  double welch_p = -1.0;    ///< two-sided Welch p-value; < 0 when undefined (n < 2 on a side)
-  double ks_p = -1.0;       ///< two-sided KS p-value; < 0 when undefined (no values on a side)
+  double difference = 0.0;        ///< mean(method) − mean(reference), in the metric's unit
+  std::optional<double> welch_p;  ///< two-sided Welch p-value; empty when n < 2 on a side
+  std::optional<double> ks_p;     ///< two-sided KS p-value; empty when a side has no values
 };
 
 /// One metric across methods (indices as in Comparison::methods).
 struct MetricComparison {
   std::string metric;
   std::vector<Summary> per_method;       ///< n = 0 where a method has no value of it
-  std::vector<Difference> vs_reference;  ///< the reference's own entry: 0 and p < 0
+  std::vector<Difference> vs_reference;  ///< the reference's own entry: 0, no p-values
 };
 
 struct Comparison {

@@ -112,7 +112,7 @@ RegressResult regress(const Reference& reference, const GroupedSamples& runs, do
         const bool same = std::all_of(values.begin(), values.end(),
                                       [&](double x) { return agrees(x, ref.mean); });
         v.welch_p = same ? 1.0 : 0.0;
-        add_p(v.welch_p);
+        add_p(*v.welch_p);
       } else {
         if (v.current.n >= 2) {
           v.test = "welch";
@@ -122,14 +122,14 @@ RegressResult regress(const Reference& reference, const GroupedSamples& runs, do
           v.test = "prediction";
           v.welch_p = prediction_test(ref.n, ref.mean, ref.sd, values.front()).p;
         }
-        add_p(v.welch_p);
+        add_p(*v.welch_p);
         if (!ref.samples.empty()) {
           v.ks_p = ks_test(values, ref.samples).p;
           // With few runs KS cannot reach alpha at all (its smallest p, for fully separated
           // samples, is 2/C(n+m, n): 0.1 for 3 runs a side). Such a test could never
           // reject; leaving it out of the family depends on the sample sizes only, not on
           // the data, so Holm's guarantee holds and the mean test keeps its power.
-          if (ks_smallest_p(values.size(), ref.samples.size()) <= alpha) add_p(v.ks_p);
+          if (ks_smallest_p(values.size(), ref.samples.size()) <= alpha) add_p(*v.ks_p);
         }
       }
       result.verdicts.push_back(std::move(v));

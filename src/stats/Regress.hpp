@@ -26,6 +26,7 @@
 
 #include <cstddef>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,10 +58,10 @@ struct MetricVerdict {
   std::string metric;
   ReferenceMetric reference;  ///< without samples
   Summary current;
-  std::string test;         ///< "welch", "prediction", "exact" or "missing"
-  double welch_p = -1.0;    ///< raw p of the mean test (< 0: not run)
-  double ks_p = -1.0;       ///< raw KS p (< 0: not run)
-  double adjusted_p = 1.0;  ///< smallest Holm-adjusted p of the metric's tests
+  std::string test;               ///< "welch", "prediction", "exact" or "missing"
+  std::optional<double> welch_p;  ///< raw p of the mean test, when it ran
+  std::optional<double> ks_p;     ///< raw KS p, when it ran
+  double adjusted_p = 1.0;        ///< smallest Holm-adjusted p of the metric's tests
   bool significant = false;
 };
 

@@ -5,12 +5,11 @@
 // (doi:10.1063/1.1727245).
 #include "packers/dem/Insertion.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <numbers>
+#include <optional>
 
 #include "core/Errors.hpp"
 #include "core/Rng.hpp"
+#include "neighbors/RandomPlacement.hpp"
 
 namespace beadpack::dem {
 
@@ -68,36 +67,17 @@ std::size_t LayerInserter::insert_layer(DemSolver& solver, InsertionState& state
   }
   Rng pos = Rng::stream(m_seed, Stream::Positions, state.layer);
   Rng vel = Rng::stream(m_seed, Stream::Velocities, state.layer);
-  const Container& c = m_scene.container;
   const DemSettings& d = m_scene.dem;
+  const PlacementRegion region =
+      PlacementRegion::of(m_scene.container, m_domain, PlacementRegion::Disc::Polar);
   std::size_t placed = 0;
   while (state.next < m_population.size()) {
     const double radius = 0.5 * m_population.diameter[state.next];
     const std::uint16_t species = m_population.species[state.next];
-    bool ok = false;
-    Vec3 x = Vec3::Zero();
-    for (int attempt = 0; attempt < max_failures && !ok; ++attempt) {
-      if (c.is_cylinder()) {
-        // Uniform over the disc the centre may occupy without touching the side wall.
-        const double rho = (c.radius() - radius) * std::sqrt(pos.uniform());
-        const double phi = 2.0 * std::numbers::pi * pos.uniform();
-        x.x() = rho * std::cos(phi);
-        x.y() = rho * std::sin(phi);
-      } else {
-        for (int a = 0; a < 2; ++a) {
-          x[a] = c.periodic[static_cast<std::size_t>(a)] ? pos.uniform(0.0, c.size[a])
-                                                         : pos.uniform(radius, c.size[a] - radius);
-        }
-      }
-      x.z() = pos.uniform(m_slab_lo + radius, m_slab_hi - radius);
-      ok = true;
-      m_grid.for_each_candidate(x, radius, 0.0, [&](std::uint32_t k) {
-        if (!ok) return;
-        const double reach = radius + m_r[k];
-        if (m_domain.minimum_image(m_x[k] - x).squaredNorm() < reach * reach) ok = false;
-      });
-    }
-    if (!ok) break;  // the slab is full for this bead: it waits for the next layer
+    const std::optional<Vec3> found =
+        random_clear_centre(region, radius, max_failures, pos, m_grid, m_x, m_r);
+    if (!found) break;  // the slab is full for this bead: it waits for the next layer
+    const Vec3 x = *found;
     const double s = d.insert_speed_spread;
     const Vec3 v(vel.uniform(-s, s), vel.uniform(-s, s), -d.insert_speed + vel.uniform(-s, s));
     solver.add(x, v, radius, m_scene.species[species].density, species);

@@ -201,12 +201,11 @@ RunResult run_deposition(const Scene& scene, std::uint64_t seed, Progress& progr
   }
   // The method's own φ is the analysis' sensor figure (one definition, geometry/); a bed too
   // thin for a sensor falls back to the global figure.
-  const auto& inset = scene.analysis.sensor_inset;
   const double bed_top = fill_height(packing);
   double phi = 0.0;
   bool global = false;
   try {
-    phi = compute_packing_fractions(packing, RegionInset{inset.wall, inset.base, inset.top}).sensor;
+    phi = compute_packing_fractions(packing, scene.analysis.sensor_inset).sensor;
   } catch (const InputError&) {
     global = true;
     phi = packing.solid_volume() / packing.container.volume_below(bed_top);

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "core/Errors.hpp"
@@ -50,8 +51,8 @@ double wrap_two_pi(double s) {
 struct Depositor::Motion {
   enum class Kind { Rest, Fall, Roll1, Roll2 };
   Kind kind = Kind::Rest;
-  int a = -1;  ///< index into m_contacts
-  int b = -1;
+  std::optional<std::size_t> a;  ///< the support rolled over (index into m_contacts): Roll1, Roll2
+  std::optional<std::size_t> b;  ///< the second support of a groove: Roll2
 };
 
 // One segment of the path, parameterised by s ∈ [0, s_end] going downhill.
@@ -94,6 +95,9 @@ Depositor::Depositor(const Container& container, double r_min, double r_max, dou
     : m_container(container),
       m_grid(Domain::of(container, std::max(0.0, bed_height + 4.0 * r_max - container.top())),
              r_min, r_max, 0.0),
+      m_start_region(
+          PlacementRegion::of(container, m_grid.domain(), PlacementRegion::Disc::Rejection)),
+      m_inverse_length(m_grid.domain().length().cwiseInverse()),
       m_max_rolls(max_rolls),
       m_r_max(r_max) {
   const Domain& d = m_grid.domain();
@@ -150,22 +154,10 @@ void Depositor::add(const Vec3& centre, double radius) {
 }
 
 std::array<double, 2> Depositor::random_start(Rng& rng, double radius) const {
-  if (m_container.is_cylinder()) {
-    const double w = m_container.radius() - radius;
-    for (;;) {
-      const double x = rng.uniform(-w, w);
-      const double y = rng.uniform(-w, w);
-      if (x * x + y * y <= w * w) return {x, y};
-    }
+  // A cylinder's disc by rejection: drawn again until (x, y) lies inside.
+  for (;;) {
+    if (const auto c = random_centre(m_start_region, radius, rng, 2)) return {c->x(), c->y()};
   }
-  std::array<double, 2> xy{};
-  for (int a = 0; a < 2; ++a) {
-    const double l = m_container.size[a];
-    xy[static_cast<std::size_t>(a)] = m_container.periodic[static_cast<std::size_t>(a)]
-                                          ? rng.uniform(0.0, l)
-                                          : rng.uniform(radius, l - radius);
-  }
-  return xy;
 }
 
 void Depositor::set_walls(double radius) {
@@ -205,16 +197,9 @@ void Depositor::gather(const Vec3& centre, double reach, double radius) {
   const Domain& d = m_grid.domain();
   const double tol = contact_tol_rel * radius;
   m_grid.for_each_candidate(centre, reach + radius, 0.0, [&](std::uint32_t j) {
-    // Minimum image without a libm call (std::round is one): stored centres lie in the
-    // primary cell and the query centre within a few diameters of it.
     const auto& xr = m_xr[j];
-    Vec3 sep(xr[0] - centre.x(), xr[1] - centre.y(), xr[2] - centre.z());
-    for (int a = 0; a < 2; ++a) {
-      if (!d.periodic[static_cast<std::size_t>(a)]) continue;
-      const double l = d.upper[a] - d.lower[a];
-      while (sep[a] > 0.5 * l) sep[a] -= l;
-      while (sep[a] < -0.5 * l) sep[a] += l;
-    }
+    const Vec3 sep = d.minimum_image(
+        Vec3(xr[0] - centre.x(), xr[1] - centre.y(), xr[2] - centre.z()), m_inverse_length);
     const Vec3 c = centre + sep;
     const double R = radius + xr[3];
     const double limit = reach + R + tol;
@@ -292,7 +277,7 @@ Depositor::Path Depositor::make_path(const Motion& motion, const Vec3& p) const 
       path.s_end = 0.0;  // at the bottom already
     }
   };
-  const Object& a = m_contacts[static_cast<std::size_t>(motion.a)];
+  const Object& a = m_contacts[*motion.a];
   if (motion.kind == Motion::Kind::Roll1) {
     // Over sphere a along the vertical great circle through p, down to its equator.
     Circle circle;
@@ -312,7 +297,7 @@ Depositor::Path Depositor::make_path(const Motion& motion, const Vec3& p) const 
   } else {
     path.groove = true;
     const Object* s = &a;
-    const Object* o = &m_contacts[static_cast<std::size_t>(motion.b)];
+    const Object* o = &m_contacts[*motion.b];
     if (s->kind != Object::Kind::Sphere) std::swap(s, o);
     if (o->kind == Object::Kind::Sphere || o->kind == Object::Kind::Plane) {
       const auto circle = o->kind == Object::Kind::Sphere
@@ -362,15 +347,17 @@ Depositor::Motion Depositor::choose(const Vec3& p) const {
     if (m_contacts[i].tag.kind == Support::Kind::Base) return {};  // a horizontal plane holds it
     normal[i] = m_contacts[i].normal(p);
   }
-  const auto feasible = [&](const Vec3& d, int skip_a, int skip_b) {
+  // Whether direction d pushes into none of the contacts but the skipped supports.
+  const auto feasible = [&](const Vec3& d, std::optional<std::size_t> skip_a,
+                            std::optional<std::size_t> skip_b) {
     for (std::size_t i = 0; i < m; ++i) {
-      if (static_cast<int>(i) == skip_a || static_cast<int>(i) == skip_b) continue;
+      if (i == skip_a || i == skip_b) continue;
       if (d.dot(normal[i]) < -eps) return false;
     }
     return true;
   };
   // Free fall: nothing pushes up.
-  if (feasible(-Vec3::UnitZ(), -1, -1)) return {Motion::Kind::Fall, -1, -1};
+  if (feasible(-Vec3::UnitZ(), std::nullopt, std::nullopt)) return {Motion::Kind::Fall, {}, {}};
 
   Motion best;
   double best_d2 = 1e-18;
@@ -379,8 +366,8 @@ Depositor::Motion Depositor::choose(const Vec3& p) const {
     const Vec3 d = -Vec3::UnitZ() + normal[a].z() * normal[a];
     const double d2 = d.squaredNorm();
     if (d2 <= best_d2) continue;
-    if (!feasible(d / std::sqrt(d2), static_cast<int>(a), -1)) continue;
-    best = {Motion::Kind::Roll1, static_cast<int>(a), -1};
+    if (!feasible(d / std::sqrt(d2), a, std::nullopt)) continue;
+    best = {Motion::Kind::Roll1, a, {}};
     best_d2 = d2;
   }
   const auto pair_forces_ok = [&](std::size_t a, std::size_t b) {
@@ -402,8 +389,8 @@ Depositor::Motion Depositor::choose(const Vec3& p) const {
       const double d2 = t.z() * t.z();
       // On a tie (a support's force just fell to zero) rolling on the other one wins.
       if (d2 <= best_d2 * (1.0 + 1e-9)) continue;
-      if (!pair_forces_ok(a, b) || !feasible(t, static_cast<int>(a), static_cast<int>(b))) continue;
-      best = {Motion::Kind::Roll2, static_cast<int>(a), static_cast<int>(b)};
+      if (!pair_forces_ok(a, b) || !feasible(t, a, b)) continue;
+      best = {Motion::Kind::Roll2, a, b};
       best_d2 = d2;
     }
   }
@@ -421,7 +408,7 @@ Depositor::Motion Depositor::choose(const Vec3& p) const {
   };
   for (std::size_t a = 0; a < m; ++a) {
     if (m_contacts[a].kind == Object::Kind::Sphere && normal[a].z() > 1.0 - 1e-9) {
-      const Motion motion{Motion::Kind::Roll1, static_cast<int>(a), -1};
+      const Motion motion{Motion::Kind::Roll1, a, {}};
       if (curves_down(motion)) return motion;
     }
   }
@@ -431,7 +418,7 @@ Depositor::Motion Depositor::choose(const Vec3& p) const {
         continue;
       const Vec3 t = normal[a].cross(normal[b]);
       if (t.norm() < 1e-9 || std::abs(t.normalized().z()) > 1e-9 || !pair_forces_ok(a, b)) continue;
-      const Motion motion{Motion::Kind::Roll2, static_cast<int>(a), static_cast<int>(b)};
+      const Motion motion{Motion::Kind::Roll2, a, b};
       if (curves_down(motion)) return motion;
     }
   }
@@ -440,8 +427,8 @@ Depositor::Motion Depositor::choose(const Vec3& p) const {
 
 double Depositor::first_event(const Path& path, const Motion& motion, double radius, double s_hi,
                               Support& hit, bool& has_hit) const {
-  const Object& a = m_contacts[static_cast<std::size_t>(motion.a)];
-  const Object* b = motion.b >= 0 ? &m_contacts[static_cast<std::size_t>(motion.b)] : nullptr;
+  const Object& a = m_contacts[*motion.a];
+  const Object* b = motion.b ? &m_contacts[*motion.b] : nullptr;
   const auto active = [&](const Object& o) { return o.tag == a.tag || (b && o.tag == b->tag); };
   const auto touching = [&](const Object& o) {
     return std::any_of(m_contacts.begin(), m_contacts.end(),

@@ -16,6 +16,7 @@
 #include "core/Vec3.hpp"
 #include "geometry/RestPosition.hpp"
 #include "neighbors/CellGrid.hpp"
+#include "neighbors/RandomPlacement.hpp"
 
 namespace beadpack {
 
@@ -116,6 +117,8 @@ class Depositor {
 
   Container m_container;
   CellGrid m_grid;
+  PlacementRegion m_start_region;  // where random_start draws
+  Vec3 m_inverse_length;           // 1/L of the grid's domain, for its minimum images
   int m_max_rolls;
   double m_r_max;
   std::vector<Vec3> m_x;

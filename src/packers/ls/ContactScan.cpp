@@ -62,8 +62,6 @@ static_assert(sizeof(LsParticle) == 64, "the scan loads a sphere as two 32-byte 
                                               std::uint32_t count, const ScanSubject& subject,
                                               const ScanFrame& frame) {
   constexpr int width = 4;
-  constexpr double magic =
-      6755399441055744.0;  // 1.5·2^52: adding and subtracting rounds to an integer
   const double infinity = std::numeric_limits<double>::infinity();
   const V4 zero{};
   const V4 none = zero + infinity;
@@ -86,15 +84,13 @@ static_assert(sizeof(LsParticle) == 64, "the scan loads a sphere as two 32-byte 
     load_fields(p, f);
     const V4 qx = f[0], qy = f[1], qz = f[2], qt = f[3], qu = f[4], qw = f[5], qe = f[6], qa = f[7];
 
-    // The neighbour at the present, relative to the subject, its minimum image (a
-    // non-periodic axis has inverse length 0, so nearest_integer(0) = 0 leaves it alone).
+    // The neighbour at the present, relative to the subject, its minimum image: Domain's
+    // formula (nearest_image) on four lanes, so the scan and the scalar event loop see the
+    // same images bit for bit (a non-periodic axis has inverse length 0: left alone).
     const V4 dt = now - qt;
-    V4 x = (qx + qu * dt) - subject.x;
-    V4 y = (qy + qw * dt) - subject.y;
-    V4 z = (qz + qe * dt) - subject.z;
-    x = x - lx * (((x * ix) + magic) - magic);
-    y = y - ly * (((y * iy) + magic) - magic);
-    z = z - lz * (((z * iz) + magic) - magic);
+    const V4 x = nearest_image((qx + qu * dt) - subject.x, lx, ix);
+    const V4 y = nearest_image((qy + qw * dt) - subject.y, ly, iy);
+    const V4 z = nearest_image((qz + qe * dt) - subject.z, lz, iz);
     const V4 u = qu - subject.u;
     const V4 w = qw - subject.w;
     const V4 e = qe - subject.e;

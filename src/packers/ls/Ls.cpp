@@ -36,6 +36,7 @@
 #include "core/Rng.hpp"
 #include "neighbors/CellGrid.hpp"
 #include "neighbors/NeighborList.hpp"
+#include "neighbors/RandomPlacement.hpp"
 #include "packers/ls/LsEngine.hpp"
 #include "scene/Population.hpp"
 
@@ -89,43 +90,22 @@ std::vector<Vec3> place_at_random(const LsBounds& bounds, const std::vector<doub
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return r[a] > r[b]; });
   const auto [lo, hi] = std::minmax_element(r.begin(), r.end());
-  Domain domain;
-  domain.lower = bounds.lower;
-  domain.upper = bounds.upper;
-  domain.periodic = bounds.periodic;
-  if (bounds.cylinder) domain.periodic[0] = domain.periodic[1] = false;
-  CellGrid grid(domain, *lo, *hi, 0.0);
+  PlacementRegion region;
+  region.box = bounds.domain();
+  if (bounds.cylinder) region.cylinder_radius = bounds.cylinder_radius;
+  CellGrid grid(region.box, *lo, *hi, 0.0);
   Rng rng = Rng::stream(seed, Stream::Positions);
   std::vector<Vec3> x(n, Vec3::Zero());
   for (std::size_t k : order) {
-    const double rk = r[k];
-    bool placed = false;
-    for (int attempt = 0; attempt < max_placement_attempts && !placed; ++attempt) {
-      Vec3 c;
-      for (int a = 0; a < 3; ++a) {
-        const auto ua = static_cast<std::size_t>(a);
-        const bool free_axis = domain.periodic[ua];
-        const double from = bounds.lower[a] + (free_axis ? 0.0 : rk);
-        const double to = bounds.upper[a] - (free_axis ? 0.0 : rk);
-        c[a] = rng.uniform(from, to);
-      }
-      if (bounds.cylinder && std::hypot(c.x(), c.y()) > bounds.cylinder_radius - rk) continue;
-      bool clear = true;
-      grid.for_each_candidate(c, rk, 0.0, [&](std::uint32_t j) {
-        if (!clear) return;
-        const double reach = rk + r[j];
-        if (domain.minimum_image(x[j] - c).squaredNorm() < reach * reach) clear = false;
-      });
-      if (!clear) continue;
-      x[k] = c;
-      grid.insert(static_cast<std::uint32_t>(k), c, rk);
-      placed = true;
-    }
-    if (!placed) {
+    const std::optional<Vec3> c =
+        random_clear_centre(region, r[k], max_placement_attempts, rng, grid, x, r);
+    if (!c) {
       throw InputError("ls.initial_fraction = " + format_value(initial_fraction) +
                        ": no room found for a bead after " +
                        std::to_string(max_placement_attempts) + " random attempts; lower it");
     }
+    x[k] = *c;
+    grid.insert(static_cast<std::uint32_t>(k), *c, r[k]);
   }
   return x;
 }
@@ -239,10 +219,7 @@ Setup setup_from_packing(const Scene& scene, const Packing& start) {
     setup.state.particles[i].a = a[i];
   }
   // The largest s at which nothing overlaps: over touching pairs and walls.
-  Domain domain;
-  domain.lower = bounds.lower;
-  domain.upper = bounds.upper;
-  domain.periodic = bounds.periodic;
+  const Domain domain = bounds.domain();
   std::vector<double> radius(n);
   for (std::size_t i = 0; i < n; ++i) radius[i] = 0.5 * a[i];
   const NeighborList list = build_neighbor_list(domain, x, radius, 0.0, NeighborList::Kind::Half);
@@ -411,7 +388,6 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, con
       ps.phase = "compressing";
       ps.done = static_cast<double>(engine->state().events);
       ps.unit = "events";
-      ps.simulated_time = -1;
       ps.rate = ps.done / std::max(wall, 1e-9);
       ps.rate_unit = "events/s";
       progress.update(ps);
@@ -436,19 +412,13 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, con
   for (const auto& sp : scene.species) out.species_names.push_back(sp.name);
   if (start) out.species_names = start->species_names;
   out.reserve(n);
-  const Vec3 lower = final_state.bounds.lower;
-  const Vec3 length = final_state.bounds.length();
+  const Domain domain = final_state.bounds.domain();
   double diameter_sum = 0.0;
   std::vector<std::size_t> slot(n);  // where sphere i (in population order) is stored
   for (std::size_t k = 0; k < n; ++k) slot[order[k]] = k;
   for (std::size_t i = 0; i < n; ++i) {
     const LsParticle& p = final_state.particles[slot[i]];
-    Vec3 x = p.x;
-    for (int ax = 0; ax < 3; ++ax) {
-      const auto ua = static_cast<std::size_t>(ax);
-      if (!final_state.bounds.periodic[ua] || final_state.bounds.cylinder) continue;
-      x[ax] -= length[ax] * std::floor((x[ax] - lower[ax]) / length[ax]);
-    }
+    const Vec3 x = domain.wrap(p.x);
     const double d = p.a * s_final * setup.unit;
     diameter_sum += d;
     out.add(x * setup.unit, 0.5 * d, setup.species[i]);

@@ -58,24 +58,33 @@ double LsBounds::volume() const {
   return l.x() * l.y() * l.z();
 }
 
+Domain LsBounds::domain() const {
+  Domain d;
+  d.lower = lower;
+  d.upper = upper;
+  d.periodic = periodic;
+  if (cylinder) d.periodic[0] = d.periodic[1] = false;
+  return d;
+}
+
 LsEngine::LsEngine(LsState state, const LsControl& control) : m_s(std::move(state)), m_c(control) {
   const std::size_t n = m_s.particles.size();
   if (n >= static_cast<std::size_t>(INT32_MAX))
     throw std::invalid_argument("LsEngine: too many spheres");
-  m_length = m_s.bounds.length();
+  m_domain = m_s.bounds.domain();
+  m_length = m_domain.length();
   m_inverse_length = m_length.cwiseInverse();
-  m_periodic = m_s.bounds.periodic;
-  if (m_s.bounds.cylinder) m_periodic[0] = m_periodic[1] = false;
-  m_all_periodic = m_periodic[0] && m_periodic[1] && m_periodic[2];
+  const auto& periodic = m_domain.periodic;
+  m_all_periodic = periodic[0] && periodic[1] && periodic[2];
   for (int a = 0; a < 3; ++a)
-    m_image_inverse[a] = m_periodic[static_cast<std::size_t>(a)] ? m_inverse_length[a] : 0.0;
+    m_image_inverse[a] = periodic[static_cast<std::size_t>(a)] ? m_inverse_length[a] : 0.0;
 
   if (m_s.bounds.cylinder) {
     m_walls.push_back({true, 0, m_s.bounds.cylinder_radius, 1.0});
   }
   for (int a = 0; a < 3; ++a) {
     const auto ua = static_cast<std::size_t>(a);
-    if (m_periodic[ua] || (m_s.bounds.cylinder && a < 2)) continue;
+    if (m_domain.periodic[ua] || (m_s.bounds.cylinder && a < 2)) continue;
     m_walls.push_back({false, a, m_s.bounds.lower[a], -1.0});
     m_walls.push_back({false, a, m_s.bounds.upper[a], 1.0});
   }
@@ -89,8 +98,7 @@ LsEngine::LsEngine(LsState state, const LsControl& control) : m_s(std::move(stat
     for (std::uint32_t i = 0; i < n; ++i) {
       advance(i);
       LsParticle& p = m_s.particles[i];
-      const Vec3 shift = wrap_shift(p.x);
-      p.x += shift;
+      p.x += m_domain.wrap_shift(p.x);
       m_s.neighbourhoods[i] = {p.x, neighbourhood_radius(p.a, s_now)};
     }
   }
@@ -124,7 +132,7 @@ void LsEngine::check_start() const {
       const std::uint32_t j = row(slot)[k];
       const LsParticle& q = m_s.particles[j];
       Vec3 r = q.x + q.v * (m_s.time - q.t) - xi;
-      min_image(r);
+      r = m_domain.minimum_image(r, m_inverse_length);
       const double overlap = (0.5 * (p.a + q.a) - r.norm() / s_now) / std::min(p.a, q.a);
       if (overlap > m_c.overlap_limit_rel) {
         throw RunError("ls: the start has spheres " + std::to_string(i) + " and " +
@@ -148,15 +156,6 @@ void LsEngine::check_start() const {
   }
 }
 
-Vec3 LsEngine::wrap_shift(const Vec3& x) const {
-  Vec3 shift = Vec3::Zero();
-  for (int a = 0; a < 3; ++a) {
-    if (!m_periodic[static_cast<std::size_t>(a)]) continue;
-    shift[a] = -m_length[a] * std::floor((x[a] - m_s.bounds.lower[a]) / m_length[a]);
-  }
-  return shift;
-}
-
 void LsEngine::advance(std::uint32_t i) {
   LsParticle& p = m_s.particles[i];
   p.x += p.v * (m_s.time - p.t);
@@ -173,13 +172,9 @@ void LsEngine::build_lists() {
     centre[i] = m_s.neighbourhoods[i].centre;
     radius[i] = m_s.neighbourhoods[i].radius;
   }
-  Domain domain;
-  domain.lower = m_s.bounds.lower;
-  domain.upper = m_s.bounds.upper;
-  domain.periodic = m_periodic;
   // Neighbourhoods overlap when |c_i − c_j| < R_i + R_j: the builder's criterion with skin 0.
   const NeighborList list =
-      build_neighbor_list(domain, centre, radius, 0.0, NeighborList::Kind::Full);
+      build_neighbor_list(m_domain, centre, radius, 0.0, NeighborList::Kind::Full);
   m_slot.resize(n);
   m_pool.clear();
   for (std::uint32_t i = 0; i < n; ++i) {
@@ -267,14 +262,10 @@ void LsEngine::rebuild_grid() {
   // smallest neighbourhood keeps the queries of small spheres cheap.
   m_slack_limit = 0.5 * r_min;
   ++m_s.grid_rebuilds;
-  Domain domain;
-  domain.lower = m_s.bounds.lower;
-  domain.upper = m_s.bounds.upper;
-  domain.periodic = m_periodic;
   // Cells sized for the neighbourhoods alone (reach 0), not for the slack: a query with the
   // slack as reach then spans a few more cells at the edges, but each cell holds fewer
   // spheres — 1.29× faster at N = 10^5, where each candidate is a cache miss.
-  m_grid.emplace(domain, r_min, r_max, 0.0);
+  m_grid.emplace(m_domain, r_min, r_max, 0.0);
   for (std::uint32_t i = 0; i < n; ++i) {
     m_grid->insert(i, m_s.neighbourhoods[i].centre, m_s.neighbourhoods[i].radius);
   }
@@ -286,7 +277,7 @@ void LsEngine::rebuild_grid() {
 void LsEngine::renew(std::uint32_t i) {
   advance(i);
   LsParticle& p = m_s.particles[i];
-  p.x += wrap_shift(p.x);
+  p.x += m_domain.wrap_shift(p.x);
   LsNeighbourhood& hood = m_s.neighbourhoods[i];
   hood.centre = p.x;
   hood.radius = neighbourhood_radius(p.a, m_s.scale_at(m_s.time));
@@ -315,8 +306,7 @@ void LsEngine::renew(std::uint32_t i) {
   // mark was a second cache miss per candidate at N = 10^5).
   m_grid->for_each_candidate(c, radius, m_slack, [&](std::uint32_t j) {
     if (j == i) return;
-    Vec3 d = m_s.neighbourhoods[j].centre - c;
-    min_image(d);
+    const Vec3 d = m_domain.minimum_image(m_s.neighbourhoods[j].centre - c, m_inverse_length);
     const double reach = radius + m_s.neighbourhoods[j].radius;
     if (d.squaredNorm() >= reach * reach) return;
     m_scratch.push_back(j);
@@ -362,8 +352,8 @@ bool LsEngine::neighbour_lists_consistent() const {
     std::vector<std::uint32_t> expected;
     for (std::uint32_t j = 0; j < n; ++j) {
       if (j == i) continue;
-      Vec3 d = m_s.neighbourhoods[j].centre - m_s.neighbourhoods[i].centre;
-      min_image(d);
+      const Vec3 d = m_domain.minimum_image(
+          m_s.neighbourhoods[j].centre - m_s.neighbourhoods[i].centre, m_inverse_length);
       const double reach = m_s.neighbourhoods[i].radius + m_s.neighbourhoods[j].radius;
       if (d.squaredNorm() < reach * reach) expected.push_back(j);
     }
@@ -475,8 +465,7 @@ void LsEngine::collide(std::uint32_t i, std::uint32_t j) {
   advance(j);
   LsParticle& p = m_s.particles[i];
   LsParticle& q = m_s.particles[j];
-  Vec3 r = q.x - p.x;
-  min_image(r);
+  const Vec3 r = m_domain.minimum_image(q.x - p.x, m_inverse_length);
   const double s_now = m_s.scale_at(m_s.time);
   const double half_sum = 0.5 * (p.a + q.a);
   const double sigma = half_sum * s_now;
@@ -639,7 +628,7 @@ void LsEngine::synchronise() {
   for (std::uint32_t i = 0; i < n; ++i) {
     advance(i);
     LsParticle& p = m_s.particles[i];
-    const Vec3 shift = wrap_shift(p.x);
+    const Vec3 shift = m_domain.wrap_shift(p.x);
     p.x += shift;
     m_s.neighbourhoods[i].centre += shift;
     p.t = 0.0;

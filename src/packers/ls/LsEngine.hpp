@@ -90,6 +90,9 @@ class LsEngine {
  private:
   // What a sphere's Slot keeps of its next event; the time is in the queue, so that the
   // slot's first line also holds the list's count and first neighbours.
+  // `partner` stays one coded int32 (≥ 0: a sphere; exit_event; a wall code), not a
+  // std::optional or a variant: Pending is 8 bytes so that the slot's first cache line also
+  // holds the list's count and first neighbours (Slot below); a variant would take 12–16.
   struct Pending {
     std::int32_t partner;         // ≥ 0: sphere; otherwise exit_event or a wall code
     std::uint32_t partner_count;  // the partner's collision count when predicted
@@ -106,20 +109,6 @@ class LsEngine {
     double outward;   // plane: +1 at the upper side, −1 at the lower
   };
 
-  // Minimum image without branches: a pair straddling a periodic face is common in a small
-  // box, and a mispredicted branch per axis costs more than the whole collision time. Adding
-  // and subtracting 1.5·2^52 rounds to the nearest integer in IEEE double arithmetic (valid
-  // for |x| < 2^51; the build must not use -ffast-math, which would fold it away).
-  static double nearest_integer(double x) {
-    constexpr double magic = 6755399441055744.0;  // 1.5·2^52
-    return (x + magic) - magic;
-  }
-  void min_image(Vec3& d) const {
-    for (int a = 0; a < 3; ++a) {
-      if (!m_periodic[static_cast<std::size_t>(a)]) continue;
-      d[a] -= m_length[a] * nearest_integer(d[a] * m_inverse_length[a]);
-    }
-  }
   // The margin is absolute (a share of the smallest radius), not proportional to each
   // sphere: rattling gaps near jamming are the same for large and small spheres, and a
   // proportional margin would give the large spheres of a 1:3 mixture — which, at equal
@@ -127,7 +116,6 @@ class LsEngine {
   double neighbourhood_radius(double a, double s) const {
     return 0.5 * s * (a + m_c.neighbourhood_margin * m_a_min);
   }
-  Vec3 wrap_shift(const Vec3& x) const;
   void advance(std::uint32_t i);
   Event predict(std::uint32_t i) const;
   void schedule(std::uint32_t i) {
@@ -202,9 +190,10 @@ class LsEngine {
   std::vector<std::uint32_t> m_scratch;
   Vec3 m_image_inverse = Vec3::Zero();  // 1/L on periodic axes, 0 on the others (see predict)
 
+  // The periodic images (Domain::minimum_image with 1/L kept: no division per pair).
+  Domain m_domain;
   Vec3 m_length = Vec3::Ones();
   Vec3 m_inverse_length = Vec3::Ones();
-  std::array<bool, 3> m_periodic{false, false, false};
   bool m_all_periodic = false;
   double m_kinetic = 0.0;  // tracked between rescalings
   std::int64_t m_window_target = 1;

@@ -19,6 +19,7 @@
 #include "core/LargeArray.hpp"
 #include "core/Rng.hpp"
 #include "core/Vec3.hpp"
+#include "neighbors/Domain.hpp"
 
 namespace beadpack {
 
@@ -54,6 +55,9 @@ struct LsBounds {
   Vec3 length() const { return upper - lower; }
   /// Volume available to the spheres, d̄³.
   double volume() const;
+  /// The bounds as the neighbour search and the periodic images see them (a cylinder's x
+  /// and y are walls, never periodic).
+  Domain domain() const;
 };
 
 /// Everything about a run that an exact resume needs.

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "geometry/RestPosition.hpp"
+#include "geometry/RestRoots.hpp"
 #include "support/Tolerances.hpp"
 
 using namespace beadpack;
@@ -17,7 +18,20 @@ namespace {
 double off_sphere(const Vec3& p, const CentreSphere& s) { return (p - s.c).norm() - s.R; }
 double off_plane(const Vec3& p, const CentrePlane& q) { return q.n.dot(p) - q.offset; }
 double off_cylinder(const Vec3& p, double W) { return std::hypot(p.x(), p.y()) - W; }
+// Near a smooth extremum f moves by (Δx)²·f''/2, which round-off hides below Δx ≈ √ε ≈ 1.5e-8:
+// no search can place it closer from values of f.
+constexpr double extremum_location = 1e-7;
 }  // namespace
+
+TEST_CASE("the extremum search finds known minima and maxima", "[geometry][rest]") {
+  CHECK_THAT(golden_extremum([](double x) { return std::cos(x); }, 2.0, 4.0, true),
+             WithinAbs(std::numbers::pi, extremum_location));
+  CHECK_THAT(golden_extremum([](double x) { return std::sin(x); }, 0.5, 2.5, false),
+             WithinAbs(0.5 * std::numbers::pi, extremum_location));
+  // A minimum at an end of the interval: the search closes in on that end.
+  CHECK_THAT(golden_extremum([](double x) { return (x - 0.2) * (x - 0.2); }, 0.3, 1.0, true),
+             WithinAbs(0.3, extremum_location));
+}
 
 TEST_CASE("a cos φ + b sin φ = c: both roots, tangency, none", "[geometry][rest]") {
   std::array<double, 2> r{};

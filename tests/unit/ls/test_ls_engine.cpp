@@ -310,8 +310,7 @@ TEST_CASE("ls engine: the contact scan equals a scalar loop over pair_collision_
       const LsParticle& q = particles[row[k]];
       Vec3 r = (q.x + q.v * (frame.now - q.t)) - xi;
       for (int a = 0; a < 3; ++a) {
-        constexpr double magic = 6755399441055744.0;
-        r[a] = r[a] - frame.length[a] * (((r[a] * frame.inverse_length[a]) + magic) - magic);
+        r[a] = nearest_image(r[a], frame.length[a], frame.inverse_length[a]);
       }
       const double half_sum = 0.5 * (me.a + q.a);
       const double t = frame.now + pair_collision_time(r, q.v - me.v, half_sum * frame.scale,

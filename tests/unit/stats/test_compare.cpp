@@ -42,18 +42,18 @@ TEST_CASE("compare: per-method summaries and differences from the reference", "[
   const auto& spans = c.metrics[0];
   CHECK(spans.metric == "network.L-L.spans");  // sorted by name
   CHECK(spans.per_method[0].n == 0);
-  CHECK(spans.vs_reference[1].welch_p < 0.0);  // undefined: dem has no value
+  CHECK_FALSE(spans.vs_reference[1].welch_p);  // undefined: dem has no value
   const auto& phi = c.metrics[1];
   CHECK_THAT(phi.per_method[0].mean, WithinRel(0.61, tol::round_off));
   CHECK_THAT(phi.vs_reference[1].difference, WithinRel(-0.03, 1e-10));
   // Equal sds 0.01, n = 3: t = −0.03/√(2·0.0001/3) = −3.674, df = 4, p ≈ 0.0213 (the hand
   // example of the validation tests); KS: fully separated, p = 2/C(6,3) = 0.1.
-  CHECK_THAT(phi.vs_reference[1].welch_p, WithinRel(0.02131164112875672, 1e-6));
-  CHECK_THAT(phi.vs_reference[1].ks_p, WithinRel(0.1, tol::geometry));
+  CHECK_THAT(phi.vs_reference[1].welch_p.value_or(-1.0), WithinRel(0.02131164112875672, 1e-6));
+  CHECK_THAT(phi.vs_reference[1].ks_p.value_or(-1.0), WithinRel(0.1, tol::geometry));
   // ls has one run: no Welch p, but KS is defined (p = 1/4 + ... ≥ 0.5 for 1 vs 3).
-  CHECK(phi.vs_reference[2].welch_p < 0.0);
-  CHECK(phi.vs_reference[2].ks_p > 0.0);
-  CHECK(phi.vs_reference[0].welch_p < 0.0);  // the reference against itself: undefined
+  CHECK_FALSE(phi.vs_reference[2].welch_p);
+  CHECK(phi.vs_reference[2].ks_p.value_or(-1.0) > 0.0);
+  CHECK_FALSE(phi.vs_reference[0].welch_p);  // the reference against itself: undefined
   CHECK_THAT(c.wall_s[0].mean, WithinRel(12.0, tol::round_off));
   const std::string md = stats::comparison_markdown(c, "quick");
   CHECK(md.find("| packing_fraction.sensor | 0.61 ± 0.01 (3) |") != std::string::npos);

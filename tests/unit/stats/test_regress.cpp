@@ -64,8 +64,8 @@ TEST_CASE("regress: a KS test that cannot reach alpha stays out of the correctio
   stats::GroupedSamples three;
   three["ls"]["phi"] = {0.64, 0.65, 0.66};
   const auto r3 = stats::regress(stats::make_reference(three), three, 0.01);
-  CHECK(r3.tests == 1);              // Welch only
-  CHECK(r3.verdicts[0].ks_p > 0.0);  // still reported
+  CHECK(r3.tests == 1);                             // Welch only
+  CHECK(r3.verdicts[0].ks_p.value_or(-1.0) > 0.0);  // still reported
   stats::GroupedSamples five;
   five["ls"]["phi"] = {0.64, 0.65, 0.66, 0.63, 0.67};
   CHECK(stats::regress(stats::make_reference(five), five, 0.01).tests == 2);

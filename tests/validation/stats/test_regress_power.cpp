@@ -51,5 +51,5 @@ TEST_CASE("regress: a 3-sd shift of one metric is caught and named", "[stats][va
   const auto f = r.failures();
   REQUIRE(f.size() == 1);
   CHECK(f[0]->metric == "m103");
-  CHECK(f[0]->welch_p < 1e-4);
+  CHECK(f[0]->welch_p.value_or(1.0) < 1e-4);
 }
