@@ -17,14 +17,24 @@
 // a.dot(b), a.squaredNorm(), a.cross(b) (Eigen's names), and the free functions below:
 // sqrt_of(x), max_of(x, b), and choose(mask, then, otherwise) and scaled_where(mask, v,
 // factor), the branches of the scalar code.
-
-#include <emmintrin.h>
+//
+// BEADPACK_VECTOR_LANES is 1 where the two- and four-lane kinds exist (x86-64 with SSE2, the
+// build's BEADPACK_SIMD on: see core/Cpu.hpp); elsewhere it is 0, only One exists and every
+// contact is evaluated one at a time, by the same formulas, so with the same bits.
 
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
 
+#include "core/Cpu.hpp"
 #include "core/Vec3.hpp"
+
+#if BEADPACK_X86_SIMD && defined(__SSE2__)
+#define BEADPACK_VECTOR_LANES 1
+#include <emmintrin.h>
+#else
+#define BEADPACK_VECTOR_LANES 0
+#endif
 
 #if !defined(__GNUC__)
 #error "packers/dem/Lanes.hpp needs GCC or Clang vector extensions"
@@ -65,6 +75,7 @@ struct One {
   BEADPACK_LANE_INLINE static D sqrt(D a) { return std::sqrt(a); }
 };
 
+#if BEADPACK_VECTOR_LANES
 /// Two lanes, SSE2.
 struct Sse2 {
   static constexpr int width = 2;
@@ -90,6 +101,10 @@ struct Avx2 {
 template <class T>
 using LaneOf = std::conditional_t<std::is_same_v<T, Sse2::D>, Sse2,
                                   std::conditional_t<std::is_same_v<T, Avx2::D>, Avx2, One>>;
+#else
+template <class T>
+using LaneOf = One;
+#endif
 /// The 3-vector of T: Vec3 for double, V<T> for a lane vector.
 template <class T>
 using Vec3Of = std::conditional_t<std::is_same_v<T, double>, Vec3, V<T>>;

@@ -146,11 +146,13 @@ static_assert(sizeof(LsParticle) == 64, "the scan loads a sphere as two 32-byte 
     const ScanSubject& subject, const ScanFrame& frame) {
   return scan(particles, row, count, subject, frame);
 }
+#if BEADPACK_X86_SIMD
 [[gnu::target("avx2"), gnu::optimize("no-math-errno", "fp-contract=off")]] ScanResult scan_avx2(
     const LsParticle* particles, const std::uint32_t* row, std::uint32_t count,
     const ScanSubject& subject, const ScanFrame& frame) {
   return scan(particles, row, count, subject, frame);
 }
+#endif
 }  // namespace
 
 bool scan_isa_available(ScanIsa isa) {
@@ -173,7 +175,11 @@ ScanResult earliest_contact(const LsParticle* particles, const std::uint32_t* ro
                             ScanIsa isa) {
   switch (isa) {
     case ScanIsa::Avx2:
+#if BEADPACK_X86_SIMD
       return scan_avx2(particles, row, count, subject, frame);
+#else
+      break;  // not built: cpu_has_avx2() is false, so no engine asks for it
+#endif
     case ScanIsa::Baseline:
       break;
   }

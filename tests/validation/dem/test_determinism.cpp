@@ -15,6 +15,7 @@
 #include "packers/dem/Dem.hpp"
 #include "packers/dem/DemModel.hpp"
 #include "packers/dem/DemSolver.hpp"
+#include "packers/dem/Lanes.hpp"
 
 using namespace beadpack;
 using namespace beadpack::dem;
@@ -106,7 +107,11 @@ TEST_CASE(
   // Every lane does the scalar kernel's IEEE operations in its order, so the trajectories
   // agree exactly, sliding and rolling caps included (a lane's select must pick the branch
   // the scalar code takes), on one thread and on two. On a CPU without AVX2, 4 lanes run as 2.
+#if BEADPACK_VECTOR_LANES
   if (!cpu_has_avx2()) WARN("no AVX2 here: pair_lanes = 4 runs the two-lane kernel");
+#else
+  WARN("a build without vector lanes: pair_lanes 2 and 4 run the one-lane kernel too");
+#endif
   for (bool threaded : {false, true}) {
     omp_set_num_threads(threaded ? 2 : 1);
     for (bool periodic : {false, true}) {
