@@ -1,8 +1,10 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
 //
-// Restitution → damping for the normal laws (see ContactLaws.hpp). The Hertz mapping solves
-// the dimensionless damped impact of Tsuji et al. 1992 (doi:10.1016/0032-5910(92)88030-L).
+// Restitution → damping, contact durations and stiffest modes of the normal laws (see
+// ContactLaws.hpp). The Hertz mapping solves the dimensionless damped impact of Tsuji et al.
+// 1992 (doi:10.1016/0032-5910(92)88030-L); its undamped duration: Johnson, Contact Mechanics
+// (1985) §11.4, t_c = 3.218 (m*/K)^{2/5} v^{−1/5}.
 #include "packers/dem/ContactLaws.hpp"
 
 #include <cmath>
@@ -71,6 +73,29 @@ double hertz_damping_for(double restitution) {
     (hertz_impact(mid).restitution > restitution ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
+}
+
+double HertzNormal::contact_duration(double m_eff, double r_eff, double speed) const {
+  const double k = 4.0 / 3.0 * p.y_eff * std::sqrt(r_eff);
+  const double tau = hertz_impact(p.eta).duration;
+  return tau * std::pow(m_eff / k, 0.4) * std::pow(speed, -0.2);
+}
+
+DimensionlessModes HertzNormal::modes() const {
+  const double peak = std::pow(1.25, 0.4);  // undamped peak overlap
+  const double nu = p.poisson_ratio;
+  return {std::sqrt(1.5 * std::sqrt(peak)),  // tangent stiffness 3/2 K δ^{1/2}
+          2.0 * (1.0 - nu) / (2.0 - nu),     // Mindlin 8G*a over 2Y*a
+          hertz_impact(p.eta).duration};
+}
+
+double LinearNormal::contact_duration(double m_eff, double /*r_eff*/, double /*speed*/) const {
+  const double omega = std::sqrt(p.k_n / m_eff);
+  return std::numbers::pi / (omega * std::sqrt(1.0 - p.xi * p.xi));
+}
+
+DimensionlessModes LinearNormal::modes() const {
+  return {1.0, kt_ratio, std::numbers::pi / std::sqrt(1.0 - p.xi * p.xi)};
 }
 
 double linear_damping_ratio(double restitution) {

@@ -84,6 +84,21 @@ struct PairConstantsOf {
 };
 using PairConstants = PairConstantsOf<double>;
 
+/// The stiffest modes of a normal law at the peak overlap of its design impact (used by
+/// stable_dt_factor), in units where m* = 1 and k = 1 (linear) or K = v = 1 (Hertz), so that
+/// ω times the duration is the dimensionless ω t_c.
+struct DimensionlessModes {
+  double omega_normal;  ///< ω of the normal oscillation
+  double kt_over_kn;    ///< tangential over normal stiffness
+  double duration;      ///< contact duration
+};
+
+// What every normal law provides, beside its Params: constants(r_eff, m_eff) (what depends
+// only on the pair, at each list build), evaluate(constants, overlap, rate) (a template over
+// the number type), evaluate(ContactGeometry) (the walls), contact_duration(m_eff, r_eff,
+// speed) (the time step) and modes() (the stability limit). NormalLaw (DemModel.hpp) lists
+// them; the kernels, the walls and the time step are derived from that list.
+
 /// Hertz normal law with speed-independent restitution.
 struct HertzNormal {
   struct Params {
@@ -93,11 +108,13 @@ struct HertzNormal {
     /// √(k_t / (3/2 k_n)) = √(4 G*/Y*): the tangential dashpot over the normal one, for the
     /// same damping ratio (γ ∝ √(m k), 3/2 k_n being the normal spring's tangent stiffness).
     double tangential_damping_ratio;
+    double poisson_ratio;  ///< ν of the material (the Mindlin stiffness ratio of modes())
   };
-  Params p;
+  Params p{};
   /// k_t / k_n = 8 G* √(R* δ) / (4/3 Y* √(R* δ)) = 6 G*/Y*.
-  double tangential_stiffness_ratio;
+  double tangential_stiffness_ratio = 0.0;
 
+  HertzNormal() = default;
   explicit HertzNormal(const Params& params)
       : p(params), tangential_stiffness_ratio(6.0 * params.g_eff / params.y_eff) {}
 
@@ -121,6 +138,11 @@ struct HertzNormal {
   BEADPACK_HOT_INLINE NormalResult evaluate(const ContactGeometry& c) const {
     return evaluate(constants(c.r_eff, c.m_eff), c.overlap, c.overlap_rate);
   }
+
+  /// Duration of a head-on impact at `speed` (m/s) of bodies of effective mass `m_eff` (kg)
+  /// and radius `r_eff` (m), damping included, s (Johnson, Contact Mechanics (1985) §11.4).
+  double contact_duration(double m_eff, double r_eff, double speed) const;
+  DimensionlessModes modes() const;
 };
 
 /// Linear spring–dashpot normal law.
@@ -150,6 +172,10 @@ struct LinearNormal {
   BEADPACK_HOT_INLINE NormalResult evaluate(const ContactGeometry& c) const {
     return evaluate(constants(c.r_eff, c.m_eff), c.overlap, c.overlap_rate);
   }
+
+  /// Duration of a contact (π over the damped frequency, at any speed), s.
+  double contact_duration(double m_eff, double r_eff, double speed) const;
+  DimensionlessModes modes() const;
 };
 
 /// Tangential spring with history and a Coulomb slider.

@@ -1,14 +1,17 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
 //
-// Contact model, time step and stability limit of the dem packer. Hertz contact duration:
-// Johnson, Contact Mechanics (1985) §11.4, t_c = 3.218 (m*/K)^{2/5} v^{−1/5} undamped.
+// Contact model, time step and stability limit of the dem packer (each law's contact
+// duration and stiffest modes are in ContactLaws.cpp).
 #include "packers/dem/DemModel.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
+#include <string>
+#include <variant>
 
 #include "core/Errors.hpp"
 
@@ -20,33 +23,37 @@ ContactModel make_contact_model(const Material& material) {
                      ": cohesion is not modelled by dem (only 0 is allowed)");
   }
   ContactModel m;
-  m.normal = material.normal_model;
+  m.normal = make_normal_law(material);
   m.friction = material.friction;
   m.wall_friction = material.wall_friction;
   m.rolling_friction = material.rolling_friction;
   m.restitution = material.restitution;
-  m.poisson_ratio = material.poisson_ratio;
-  const double nu = material.poisson_ratio;
-  // Two bodies of one material (beads and walls alike).
-  m.hertz.y_eff = material.youngs_modulus / (2.0 * (1.0 - nu * nu));
-  m.hertz.g_eff = material.youngs_modulus / (4.0 * (2.0 - nu) * (1.0 + nu));
-  m.hertz.eta = material.normal_model == Material::NormalModel::Hertz
-                    ? hertz_damping_for(material.restitution)
-                    : 0.0;
-  m.hertz.tangential_damping_ratio = std::sqrt(4.0 * m.hertz.g_eff / m.hertz.y_eff);
-  m.linear.k_n = material.stiffness;
-  m.linear.xi = linear_damping_ratio(material.restitution);
   return m;
 }
 
-double contact_duration(const ContactModel& model, double m_eff, double r_eff, double speed) {
-  if (model.normal == Material::NormalModel::Linear) {
-    const double omega = std::sqrt(model.linear.k_n / m_eff);
-    return std::numbers::pi / (omega * std::sqrt(1.0 - model.linear.xi * model.linear.xi));
+NormalLaw make_normal_law(const Material& material) {
+  switch (material.normal_model) {
+    case Material::NormalModel::Hertz: {
+      const double nu = material.poisson_ratio;
+      HertzNormal::Params p{};
+      // Two bodies of one material (beads and walls alike).
+      p.y_eff = material.youngs_modulus / (2.0 * (1.0 - nu * nu));
+      p.g_eff = material.youngs_modulus / (4.0 * (2.0 - nu) * (1.0 + nu));
+      p.eta = hertz_damping_for(material.restitution);
+      p.tangential_damping_ratio = std::sqrt(4.0 * p.g_eff / p.y_eff);
+      p.poisson_ratio = nu;
+      return HertzNormal{p};
+    }
+    case Material::NormalModel::Linear:
+      return LinearNormal{{material.stiffness, linear_damping_ratio(material.restitution)}};
   }
-  const double k = 4.0 / 3.0 * model.hertz.y_eff * std::sqrt(r_eff);
-  const double tau = hertz_impact(model.hertz.eta).duration;
-  return tau * std::pow(m_eff / k, 0.4) * std::pow(speed, -0.2);
+  throw std::logic_error("make_normal_law: Material::NormalModel " +
+                         std::to_string(static_cast<int>(material.normal_model)) + " has no law");
+}
+
+double contact_duration(const ContactModel& model, double m_eff, double r_eff, double speed) {
+  return std::visit([&](const auto& law) { return law.contact_duration(m_eff, r_eff, speed); },
+                    model.normal);
 }
 
 double stable_dt_factor(const ContactModel& model) {
@@ -54,16 +61,8 @@ double stable_dt_factor(const ContactModel& model) {
   const double damped_bound = 2.0 * (std::sqrt(1.0 + xi * xi) - xi);
   // ω of each mode and the contact duration, in units where m* = 1 and (linear) k = 1 or
   // (Hertz) K = v = 1, so their product is the dimensionless ω t_c.
-  double omega_normal = 1.0;
-  double kt_over_kn = 2.0 / 7.0;
-  double duration = std::numbers::pi / std::sqrt(1.0 - xi * xi);
-  if (model.normal == Material::NormalModel::Hertz) {
-    const double peak = std::pow(1.25, 0.4);          // undamped peak overlap
-    omega_normal = std::sqrt(1.5 * std::sqrt(peak));  // tangent stiffness 3/2 K δ^{1/2}
-    const double nu = model.poisson_ratio;
-    kt_over_kn = 2.0 * (1.0 - nu) / (2.0 - nu);  // Mindlin 8G*a over 2Y*a
-    duration = hertz_impact(model.hertz.eta).duration;
-  }
+  const auto [omega_normal, kt_over_kn, duration] =
+      std::visit([](const auto& law) { return law.modes(); }, model.normal);
   // Tangential slip moves the bead and spins it: effective mass 2/7 m for a solid sphere.
   const double omega_tangential = omega_normal * std::sqrt(3.5 * kt_over_kn);
   const double omega_max =

@@ -7,22 +7,29 @@
 // dem does not model.
 
 #include <string>
+#include <variant>
 
 #include "packers/dem/ContactLaws.hpp"
 #include "scene/Scene.hpp"
 
 namespace beadpack::dem {
 
+/// The normal laws dem knows (ContactLaws.hpp), one per Material::NormalModel (mapped in
+/// make_normal_law). The one list of them: the kernels (DemSolver.cpp's pick_kernel), the
+/// per-pair constants, the walls, the contact duration and the stability limit are each one
+/// std::visit over it.
+using NormalLaw = std::variant<HertzNormal, LinearNormal>;
+
+/// The normal law of `material`, with its parameters.
+NormalLaw make_normal_law(const Material& material);
+
 /// The contact laws of a run, with their precomputed parameters.
 struct ContactModel {
-  Material::NormalModel normal = Material::NormalModel::Hertz;
-  HertzNormal::Params hertz{};
-  LinearNormal::Params linear{};
+  NormalLaw normal;
   double friction = 0.0;          ///< μ, particle–particle
   double wall_friction = 0.0;     ///< μ, particle–wall
   double rolling_friction = 0.0;  ///< μ_r
   double restitution = 1.0;
-  double poisson_ratio = 0.3;
 
   bool tangential() const { return friction > 0.0 || wall_friction > 0.0; }
   bool rolling() const { return rolling_friction > 0.0; }

@@ -5,9 +5,11 @@
 // The soft-sphere DEM integrator (Cundall & Strack 1979, doi:10.1680/geot.1979.29.1.47):
 // half-step leap-frog for translation and rotation, pair forces from a Verlet list built by
 // neighbors/ with a skin and rebuilt when a particle has moved half the skin, walls of the
-// container. The force kernel is a template on the normal law, tangential on/off, rolling
-// on/off and the wall set, instantiated for every combination and chosen once at
-// construction, so a run pays only for the physics its scene turns on.
+// container. A step is three passes: the pair forces (PairForces.hpp), the walls
+// (WallForces.hpp) and the integrator (LeapFrog.hpp), the last two fused per particle. The
+// step loop is a template on the normal law, tangential on/off, rolling on/off and the wall
+// set, instantiated for every combination and chosen once at construction, so a run pays only
+// for the physics its scene turns on.
 //
 // Threads: OpenMP over particles. On one thread each pair force is added straight to both
 // particles; on several it is computed once into its list slot and each particle gathers its
@@ -16,9 +18,10 @@
 //
 // Contacts: each list row is first compacted to the entries in contact, then the contacts of
 // a batch of rows are evaluated four (AVX2, where the CPU has it) or two (SSE2) at a time,
-// one per vector lane (Lanes.hpp), by the one formula that also evaluates them one at a time
-// (each law is a template over the number type, ContactLaws.hpp): every lane does the IEEE
-// operations of the one-at-a-time kernel, so the lanes change the speed, never the bits.
+// one per vector lane (Lanes.hpp; a build without them, BEADPACK_SIMD off or not x86-64,
+// evaluates every contact one at a time), by the one formula that also evaluates them one at
+// a time (each law is a template over the number type, ContactLaws.hpp): every lane does the
+// IEEE operations of the one-at-a-time kernel, so the lanes change the speed, never the bits.
 
 #include <cstddef>
 #include <cstdint>
@@ -29,6 +32,7 @@
 #include "neighbors/NeighborList.hpp"
 #include "packers/dem/DemModel.hpp"
 #include "packers/dem/DemState.hpp"
+#include "packers/dem/StepScratch.hpp"
 
 namespace beadpack::dem {
 
@@ -48,7 +52,7 @@ struct SolverConfig {
   /// Contacts evaluated four at a time (4: AVX2 lanes where the CPU has them, else two), two
   /// at a time (2: SSE2 lanes) or one at a time (1). All give the same forces, bit for bit
   /// (each lane does the scalar code's IEEE operations in its order, no FMA); 1 is the
-  /// reference the tests compare against.
+  /// reference the tests compare against. A build without vector lanes runs 1 for every value.
   int pair_lanes = 4;
 };
 
@@ -86,9 +90,11 @@ class DemSolver {
   void set_rebuild_every_step(bool on) { m_rebuild_every_step = on; }
 
  private:
-  template <class Normal, bool Tangential, bool Rolling, class Walls, bool Periodic>
-  friend struct Kernel;
-
+  // The step loop of one kernel (Kind: the normal law, tangential and rolling on/off, the
+  // walls, periodic or not; see DemSolver.cpp), composed of the pair-force pass
+  // (PairForces.hpp), the wall pass (WallForces.hpp) and the integrator (LeapFrog.hpp).
+  template <class Kind>
+  void run_steps(std::int64_t steps);
   void rebuild();
 
   SolverConfig m_config;
@@ -98,41 +104,9 @@ class DemSolver {
   bool m_periodic = false;
   bool m_needs_rebuild = true;
   bool m_rebuild_every_step = false;
-  void (*m_advance)(DemSolver&, std::int64_t) = nullptr;
+  void (DemSolver::*m_advance)(std::int64_t) = nullptr;  // run_steps of this run's physics
   StepFigures m_figures;
-
-  // Scratch (not state): per list entry, the force on i, n × F_t and the rolling torque on i
-  // (together, so that a particle's gather touches one place per entry);
-  // the reverse index (entries where a particle is the second of the pair); the previous
-  // list and springs for the history hand-over.
-  struct PairOut {
-    Vec3 force = Vec3::Zero();  // on i, N
-    Vec3 cross = Vec3::Zero();  // n × F_t, N
-    Vec3 roll = Vec3::Zero();   // rolling torque on i, N m
-  };
-  std::vector<PairOut> m_pair_out;              // threaded steps only: one slot per list entry
-  std::vector<PairConstants> m_pair_constants;  // per list entry, from the two bodies
-  // A list entry found in contact this step: the separation j − i, its square, the entry, i, j.
-  struct Candidate {
-    Vec3 d;
-    double dist2;
-    std::uint32_t p;
-    std::uint32_t i;
-    std::uint32_t j;
-  };
-  std::vector<Candidate> m_candidates;  // per thread, room for a batch of the longest rows
-  std::vector<PairOut> m_batch_out;     // one-thread steps: the forces of a batch's contacts
-  std::size_t m_longest_row = 0;
-  // Per particle, the pair force, Σ n × F_t and the rolling torque of the step (zero between
-  // steps).
-  std::vector<Vec3> m_force_sum;
-  std::vector<Vec3> m_cross_sum;
-  std::vector<Vec3> m_torque_sum;
-  std::vector<std::uint8_t> m_pair_touching;
-  std::vector<std::uint32_t> m_rev_offsets;
-  std::vector<std::uint32_t> m_rev_entries;
-  NeighborList m_old_list;
-  std::vector<Vec3> m_old_shear;
+  StepScratch m_scratch;
 };
 
 }  // namespace beadpack::dem

@@ -52,7 +52,7 @@ TEST_CASE("linear damping ratio: e = exp(−π ξ/√(1−ξ²))", "[dem][laws]"
 }
 
 TEST_CASE("Hertz normal force is 4/3 Y* √R* δ^{3/2} at rest", "[dem][laws]") {
-  const HertzNormal law{{5e6, 2e6, 0.0, 1.0}};
+  const HertzNormal law{{5e6, 2e6, 0.0, 1.0, 0.3}};
   const ContactGeometry g{1e-5, 0.0, 1e-5, 1e-3};
   const NormalResult r = law.evaluate(g);
   REQUIRE_THAT(r.force,

@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 #include <cstdint>
 #include <numbers>
+#include <variant>
 #include <vector>
 
 #include "core/Cpu.hpp"
@@ -37,8 +38,7 @@ struct Output {
 };
 
 struct Laws {
-  HertzNormal hertz;
-  LinearNormal linear;
+  NormalLaw normal;
   TangentialSpring tangential;
   RollingModelA rolling;
   double dt;
@@ -75,6 +75,7 @@ BEADPACK_LANE_INLINE void on_lanes(const N& normal, const Laws& laws, const Inpu
   lanes::store3<L>(roll, [&](int l) -> Vec3& { return out[l].roll; });
 }
 
+#if BEADPACK_VECTOR_LANES
 template <class N>
 void sse2_lanes(const N& normal, const Laws& laws, const Input* in, Output* out) {
   on_lanes<lanes::Sse2>(normal, laws, in, out);
@@ -86,6 +87,7 @@ template <class N>
                                         Output* out) {
   on_lanes<lanes::Avx2>(normal, laws, in, out);
 }
+#endif
 
 // The same laws one contact at a time, through the double API the wall contacts use.
 template <class N>
@@ -176,6 +178,7 @@ void check_lanes(const N& normal, const Laws& laws) {
   CHECK(capped > 20);
   CHECK(resisted > 20);
 
+#if BEADPACK_VECTOR_LANES
   std::vector<Output> two(in.size());
   for (std::size_t k = 0; k + 2 <= in.size(); k += 2) sse2_lanes(normal, laws, &in[k], &two[k]);
   for (std::size_t k = 0; k < in.size(); ++k) {
@@ -192,12 +195,14 @@ void check_lanes(const N& normal, const Laws& laws) {
   } else {
     WARN("no AVX2 here: four lanes not checked");
   }
+#else
+  WARN("a build without vector lanes (BEADPACK_SIMD off or not x86-64): nothing to compare");
+#endif
 }
 
 Laws laws_of(const Material& m) {
   const ContactModel model = make_contact_model(m);
-  return {HertzNormal{model.hertz}, LinearNormal{model.linear}, TangentialSpring{{m.friction}},
-          RollingModelA{{m.rolling_friction}}, 1e-6};
+  return {model.normal, TangentialSpring{{m.friction}}, RollingModelA{{m.rolling_friction}}, 1e-6};
 }
 
 }  // namespace
@@ -210,7 +215,7 @@ TEST_CASE(
   m.friction = 0.3;
   m.rolling_friction = 0.05;
   const Laws laws = laws_of(m);
-  check_lanes(laws.hertz, laws);
+  check_lanes(std::get<HertzNormal>(laws.normal), laws);
 }
 
 TEST_CASE(
@@ -222,5 +227,5 @@ TEST_CASE(
   m.friction = 0.3;
   m.rolling_friction = 0.05;
   const Laws laws = laws_of(m);
-  check_lanes(laws.linear, laws);
+  check_lanes(std::get<LinearNormal>(laws.normal), laws);
 }

@@ -8,6 +8,7 @@
 // Wanner, Geometric Numerical Integration, 2006, §I.1.4).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <variant>
 #include <vector>
 
 #include "../../unit/dem/DemFixtures.hpp"
@@ -29,7 +30,7 @@ const Vec3 box(0.01, 0.01, 0.02);
 double elastic(const Material& m, const ContactModel& model, double overlap, double r_eff) {
   if (overlap <= 0.0) return 0.0;
   if (m.normal_model == Material::NormalModel::Linear) return 0.5 * m.stiffness * overlap * overlap;
-  const double k = 4.0 / 3.0 * model.hertz.y_eff * std::sqrt(r_eff);
+  const double k = 4.0 / 3.0 * std::get<HertzNormal>(model.normal).p.y_eff * std::sqrt(r_eff);
   return 0.4 * k * std::pow(overlap, 2.5);
 }
 

@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
+#include <variant>
 
 #include "../../unit/dem/DemFixtures.hpp"
 #include "packers/dem/DemModel.hpp"
@@ -49,7 +50,7 @@ DemSolver on_slope(const Material& m, double theta, const Vec3& v0 = Vec3::Zero(
   const double dt = 0.02 * contact_duration(model, mass, radius, 1.0);
   const Vec3 gravity(g * std::sin(theta), 0.0, -g * std::cos(theta));
   DemSolver solver(test::contact_config(m, radius, dt, gravity));
-  const double k = 4.0 / 3.0 * model.hertz.y_eff * std::sqrt(radius);
+  const double k = 4.0 / 3.0 * std::get<HertzNormal>(model.normal).p.y_eff * std::sqrt(radius);
   const double overlap = std::pow(mass * g * std::cos(theta) / k, 2.0 / 3.0);
   solver.add(Vec3(0.005, 0.025, radius - overlap), v0, radius, density, 0, w0);
   return solver;
