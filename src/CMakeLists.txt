@@ -3,7 +3,9 @@
 #
 # One library per layer (see ARCHITECTURE.md). Sources are globbed per folder so that
 # a new file in a module needs no edit here; the link lines below are the dependency
-# arrows of the design: a packer never links another packer.
+# arrows of the design, each library linking exactly the modules its sources include
+# (scripts/check-includes compares them with the includes and with ARCHITECTURE.md's
+# table): a packer never links another packer.
 
 add_library(beadpack_core STATIC)
 file(GLOB core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
@@ -34,9 +36,16 @@ target_link_libraries(beadpack_scene PUBLIC beadpack_core PRIVATE tomlplusplus::
 beadpack_module(beadpack_neighbors neighbors)
 target_link_libraries(beadpack_neighbors PUBLIC beadpack_core)
 
+# The packer contract (packers/*.hpp: Method, RunResult, RunInfo, RunOptions), header only:
+# the packers and io include it without linking the factory. Its functions (run_method,
+# method_name, parse_method) are defined in packers/Factory.cpp: callers link beadpack_packers.
+add_library(beadpack_packer_contract INTERFACE)
+target_include_directories(beadpack_packer_contract INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(beadpack_packer_contract INTERFACE beadpack_core beadpack_scene)
+
 beadpack_module(beadpack_dem packers/dem)
 target_link_libraries(beadpack_dem PUBLIC beadpack_core beadpack_geometry beadpack_scene
-  beadpack_neighbors OpenMP::OpenMP_CXX)
+  beadpack_neighbors beadpack_packer_contract OpenMP::OpenMP_CXX)
 # The AVX2 pair kernel passes 32-byte vectors only between functions inlined into it
 # (packers/dem/Lanes.hpp); GCC's note that such vectors change the ABI without AVX is about
 # calls across files, which never happen here. PUBLIC: the lane templates are instantiated
@@ -45,18 +54,20 @@ target_compile_options(beadpack_dem PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
 
 beadpack_module(beadpack_deposition packers/deposition)
 target_link_libraries(beadpack_deposition PUBLIC beadpack_core beadpack_geometry beadpack_scene
-  beadpack_neighbors)
+  beadpack_neighbors beadpack_packer_contract)
 
 beadpack_module(beadpack_ls packers/ls)
 target_link_libraries(beadpack_ls PUBLIC beadpack_core beadpack_geometry beadpack_scene
-  beadpack_neighbors)
+  beadpack_neighbors beadpack_packer_contract)
 # The contact scan's 32-byte vectors cross only always-inline helpers (packers/ls/ContactScan.cpp):
 # the same reason as beadpack_dem's.
 target_compile_options(beadpack_ls PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
 
 beadpack_module(beadpack_packers packers)
-target_link_libraries(beadpack_packers PUBLIC beadpack_dem beadpack_deposition beadpack_ls)
+target_link_libraries(beadpack_packers PUBLIC beadpack_core beadpack_packer_contract
+  beadpack_dem beadpack_deposition beadpack_ls)
 
+# analysis takes the scene's AnalysisSettings (scene/Scene.hpp) as its input.
 beadpack_module(beadpack_analysis analysis)
 target_link_libraries(beadpack_analysis PUBLIC beadpack_core beadpack_geometry beadpack_scene
   beadpack_neighbors PRIVATE Boost::graph)
@@ -66,11 +77,12 @@ target_link_libraries(beadpack_stats PUBLIC beadpack_core PRIVATE GSL::gsl)
 
 beadpack_module(beadpack_io io)
 target_link_libraries(beadpack_io PUBLIC beadpack_core beadpack_scene beadpack_analysis
-  nlohmann_json::nlohmann_json)
+  beadpack_packer_contract nlohmann_json::nlohmann_json)
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(beadpack ${app_sources})
-target_link_libraries(beadpack PRIVATE beadpack_io beadpack_packers beadpack_analysis
-  beadpack_stats beadpack_scene CLI11::CLI11 nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+target_link_libraries(beadpack PRIVATE beadpack_core beadpack_scene beadpack_neighbors
+  beadpack_packer_contract beadpack_packers beadpack_dem beadpack_deposition beadpack_ls
+  beadpack_analysis beadpack_stats beadpack_io CLI11::CLI11 nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
   Threads::Threads beadpack_warnings)
 set_target_properties(beadpack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
