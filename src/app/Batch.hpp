@@ -54,7 +54,7 @@ unsigned batch_threads(std::size_t jobs, unsigned limit);
 /// Runs every job on `threads` threads (each its own run_and_analyze into job.dir). Jobs are
 /// taken in order; results are stored by job index, and every run is a pure function of
 /// (scene, method, seed), so the outcomes do not depend on the thread count. An InputError
-/// (e.g. "dem ... not built yet", or a scene a method cannot run) marks the job's whole
+/// (a scene this method cannot run, e.g. dem with a z-periodic box) marks the job's whole
 /// group as skipped: its later jobs are not started. A RunError fails that job only. With
 /// several threads each run's OpenMP team is shrunk so that the machine is not
 /// oversubscribed. Unless `quiet`, one line per finished run goes to stderr.

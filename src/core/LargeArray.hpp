@@ -7,12 +7,9 @@
 // indices is then one line, not two), and a block of 2 MiB or more starts on a 2 MiB boundary,
 // is a whole number of 2 MiB pages and asks the kernel for transparent huge pages.
 //
-// Why huge pages: at 10^5 spheres the ls packer's records, slots and queue span ~25 MB, read
-// at random. With 4 KiB pages that is ~6000 pages, more than the CPU's TLB holds, so most
-// misses also walk the page table; 2 MiB pages cover it with ~13 entries. Measured +8 to
-// +12 % collisions per second in the dilute phase at N = 10^5 (experiments/ls-notes.md,
-// session 5). Where the kernel has THP off (`never`) the advice is ignored: the blocks are
-// still aligned and rounded up, and the results are the same.
+// Huge pages because arrays of tens of MB read at random overflow the TLB in 4 KiB pages
+// (measured in experiments/ls-notes.md, "Moved from code comments"). Where the kernel has THP
+// off (`never`) the advice is ignored: the blocks are still aligned, the results the same.
 
 #include <cstddef>
 #include <cstdint>

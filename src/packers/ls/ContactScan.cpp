@@ -1,16 +1,11 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
 //
-// Why this shape. A prediction scans ~15 neighbours, so it is the ls packer's hot loop. The
-// former form gathered each neighbour into seven scratch arrays and ran the root over them:
-// half of its time went into those scalar loads and stores. An LsParticle is 64 bytes,
-// [x y z t | vx vy vz a], two 32-byte halves; four records loaded whole and transposed in
-// registers (unpack within 128-bit halves, then swap halves) give the eight fields of four
-// neighbours as eight vectors with 16 shuffles and no memory round trip. The root then runs
-// on those vectors with every case a lane mask (the sign of b is a coin toss in a fluid, a
-// branch on it mispredicts half the time), and the earliest time and its index are kept per
-// lane, reduced once at the end, also without branches (a scalar loop over the four lanes
-// cost 15 % of the whole event loop in mispredictions).
+// The ls packer's hot loop (a prediction scans ~15 neighbours): four 64-byte records are
+// loaded whole and transposed in registers into the eight fields [x y z t | vx vy vz a], and
+// every case of the root and the final reduction over the lanes is a mask, not a branch (the
+// sign of b is a coin toss in a fluid). Why and what it paid: experiments/ls-notes.md,
+// "Moved from code comments".
 //
 // Same bits as pair_collision_time: every lane does that function's operations in its
 // order, no FMA (fp-contract=off on both entries, and neither target has FMA), square roots

@@ -11,13 +11,10 @@
 // root, O(1); changing a particle's event replays the matches on its leaf's path to the
 // root, O(log N).
 //
-// Why not a binary heap (the first version): a heap's sift follows the comparisons, so its
-// branches mispredict at every other level and the next address is not known until the
-// comparison is done. A tournament path is fixed by the leaf, so the loop has no data-
-// dependent branch, the CPU loads the next level ahead, and at 10^5 spheres the leaves
-// of spatial neighbours (ids in Z-curve order) share cache lines. Measured in
-// experiments/ls-notes.md. Stale events are not removed: the packer checks them when they
-// come up (lazy invalidation) and predicts that particle again.
+// A tournament tree rather than a heap: its path is fixed by the leaf, so an update has no
+// data-dependent branch (measured in experiments/ls-notes.md, "Moved from code comments").
+// Stale events are not removed: the packer checks them when they come up (lazy
+// invalidation) and predicts that particle again.
 
 #include <bit>
 #include <cstdint>
