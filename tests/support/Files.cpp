@@ -37,8 +37,12 @@ std::string read_text(const std::filesystem::path& path) {
   return buffer.str();
 }
 
-std::filesystem::path shared_data(const std::string& name) {
-  return std::filesystem::path(BEADPACK_SHARED_DIR) / "data" / name;
+std::filesystem::path data_file(const std::string& name) {
+  const auto path = std::filesystem::path(BEADPACK_SOURCE_DIR) / "tests" / "data" / name;
+  if (!std::filesystem::is_regular_file(path)) {
+    throw std::runtime_error("test data '" + path.string() + "' is missing");
+  }
+  return path;
 }
 
 }  // namespace beadpack::test::files

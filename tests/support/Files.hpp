@@ -31,7 +31,8 @@ class TempDir {
 void write_text(const std::filesystem::path& path, std::string_view content);
 /// The whole file; throws std::runtime_error when it cannot be read.
 std::string read_text(const std::filesystem::path& path);
-/// A file of the shared data folder (../shared/data beside the project).
-std::filesystem::path shared_data(const std::string& name);
+/// A file of tests/data (its README.md says where each comes from); throws
+/// std::runtime_error when it is not there, so a test never passes without its data.
+std::filesystem::path data_file(const std::string& name);
 
 }  // namespace beadpack::test::files

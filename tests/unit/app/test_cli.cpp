@@ -41,7 +41,7 @@ TEST_CASE("bad input gives exit 2, names the key, and writes nothing", "[cli]") 
     std::vector<std::string> args;
     std::string expect;
   };
-  const std::string dump = std::string(BEADPACK_SHARED_DIR) + "/data/liggghts-pour-18mm.dump";
+  const std::string dump = data_file("liggghts-pour-18mm.dump").string();
   const auto bad_scene = dir / "bad.toml";
   std::string text = read_text(quick);
   text.replace(text.find("settle_speed"), 12, "settle_sped");

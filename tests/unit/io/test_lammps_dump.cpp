@@ -81,7 +81,7 @@ TEST_CASE("LAMMPS dump: a real LIGGGHTS 3.8 dump with its usual columns, last of
 }
 
 TEST_CASE("LAMMPS dump: the LIGGGHTS 3.8 pour in an 18 mm cylinder is read correctly", "[io]") {
-  const auto frame = read_lammps_dump_frame(test::files::shared_data("liggghts-pour-18mm.dump"));
+  const auto frame = read_lammps_dump_frame(test::files::data_file("liggghts-pour-18mm.dump"));
   const Packing& p = frame.packing;
   REQUIRE(p.size() == 800);
   CHECK(frame.timestep == 152001);

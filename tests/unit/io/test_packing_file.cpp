@@ -224,7 +224,7 @@ TEST_CASE("packing files cut short anywhere are refused (dump) or end at a whole
   // The real LIGGGHTS file cut after each header line and every 9th atom line (every line
   // would only repeat the same path at 100 kB of disk writes per cut).
   const std::string real =
-      test::files::read_text(test::files::shared_data("liggghts-pour-18mm.dump"));
+      test::files::read_text(test::files::data_file("liggghts-pour-18mm.dump"));
   std::size_t lines = 0;
   for (std::size_t end = real.find('\n'); end + 1 < real.size(); end = real.find('\n', end + 1)) {
     ++lines;

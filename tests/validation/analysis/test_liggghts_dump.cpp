@@ -1,7 +1,7 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
 // Another code's packing through the same analysis: the LIGGGHTS 3.8 pour of 800 beads into
-// an 18 mm cylinder (../shared/data/README.md). Hassan et al. report φ ≈ 0.56 for this vessel
+// an 18 mm cylinder (tests/data/README.md). Hassan et al. report φ ≈ 0.56 for this vessel
 // to bead ratio (their Fig. 5) and, for loose monosized beds, a true (gap 0) coordination of
 // 5.6 ± 1.45 and ≈ 6.3 with the 30 µm capillary gap.
 #include <catch2/catch.hpp>
@@ -9,18 +9,13 @@
 
 #include "analysis/Analysis.hpp"
 #include "io/PackingFile.hpp"
+#include "support/Files.hpp"
 
 using namespace beadpack;
 
 TEST_CASE("LIGGGHTS 18 mm pour: fractions, coordination and parking in the paper's range",
           "[analysis][validation]") {
-  const std::filesystem::path dump =
-      std::filesystem::path(BEADPACK_SHARED_DIR) / "data" / "liggghts-pour-18mm.dump";
-  if (!std::filesystem::exists(dump)) {
-    WARN("skipped: " << dump << " is not there");
-    return;
-  }
-  Packing p = read_packing_file(dump, {"L"});
+  Packing p = read_packing_file(test::files::data_file("liggghts-pour-18mm.dump"), {"L"});
   p.container = Container::cylinder(0.018, 0.065);
   AnalysisSettings settings;  // the paper's Al–NaCl capillary: r_c ≈ 14.8 µm, gap ≈ 29.6 µm
   settings.parking_trials = 4;
