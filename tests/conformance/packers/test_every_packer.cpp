@@ -3,8 +3,6 @@
 //
 // Written once, run against every packer (OpenMM's shared test bodies): the contract of
 // packers/Packer.hpp that the analysis and the command line rely on.
-#include <omp.h>
-
 #include <catch2/catch.hpp>
 #include <string>
 
@@ -40,7 +38,7 @@ sensor_inset = { wall = 0.5, base = 1.0, top = 1.0 }
 
 // The largest overlap each kind of method may leave, relative to the smaller diameter.
 double allowed_overlap(Method m) {
-  // Hard spheres and exact geometry: round-off only (issues 4 and 5).
+  // Hard spheres and exact geometry: round-off only (tol::hard_overlap_rel says why).
   if (m != Method::Dem) return tol::hard_overlap_rel;
   // Soft spheres at rest under gravity: Hertz with E = 1e7 Pa under a 10-bead column of 2 mm
   // NaCl beads gives δ ≈ (F / (4/3 E* √R))^(2/3) ≈ 3 µm ≈ 0.15% of d; 1% leaves 6× margin.
@@ -78,8 +76,8 @@ TEST_CASE("every packer keeps the packer contract", "[conformance]") {
       // No overlap beyond what the method may leave, and the reported figure is the true one.
       const double worst = max_overlap_rel(p);
       CHECK(worst <= allowed_overlap(m));
-      CHECK_THAT(result.info.max_overlap_rel,
-                 WithinRel(worst, 1e-9) || Catch::Matchers::WithinAbs(worst, 1e-15));
+      CHECK_THAT(result.info.max_overlap_rel, WithinRel(worst, tol::two_paths) ||
+                                                  Catch::Matchers::WithinAbs(worst, tol::few_ulp));
       // The method's own φ is the analysis' figure of the kind it names.
       const FigureValue* kind = result.info.find("packing_fraction_kind");
       REQUIRE(kind != nullptr);
@@ -100,15 +98,7 @@ TEST_CASE("every packer keeps the packer contract", "[conformance]") {
   }
 }
 
-TEST_CASE("packings do not depend on the thread count", "[conformance]") {
-  const Scene scene = parse_scene(small_scene, "conformance.toml");
-  for (Method m : {Method::Deposition, Method::Ls, Method::Dem}) {
-    DYNAMIC_SECTION(method_name(m)) {
-      omp_set_num_threads(1);
-      const Packing one = run(m, scene, 3).packing;
-      omp_set_num_threads(2);
-      const Packing two = run(m, scene, 3).packing;
-      REQUIRE(same_packing(one, two));
-    }
-  }
-}
+// No "packings do not depend on the thread count" case here: deposition and ls have no
+// threaded path, and the DEM's (the pair loop, above dem::SolverConfig::parallel_min_particles
+// beads) is tested where that threshold can be lowered: "1 and 2 threads give bit-identical
+// trajectories" in tests/validation/dem/test_determinism.cpp. This scene would run serially.
