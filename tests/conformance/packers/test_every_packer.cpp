@@ -90,7 +90,7 @@ TEST_CASE("every packer keeps the packer contract", "[conformance]") {
       REQUIRE((kind_name == "global" || kind_name == "sensor" || kind_name == "container"));
       INFO("kind " << kind_name);
       // Same definition, different code paths: agreement to round-off of the volume sums.
-      CHECK_THAT(result.info.packing_fraction, WithinRel(expected, 1e-9));
+      CHECK_THAT(result.info.packing_fraction, WithinRel(expected, tol::two_paths));
       // Same seed, same packing, bit for bit; another seed, another packing.
       REQUIRE(same_packing(run(m, scene, 7).packing, p));
       REQUIRE_FALSE(same_packing(run(m, scene, 8).packing, p));

@@ -8,6 +8,7 @@
 #include "analysis/Contacts.hpp"
 #include "analysis/Coordination.hpp"
 #include "core/Rng.hpp"
+#include "support/Tolerances.hpp"
 
 using namespace beadpack;
 
@@ -72,7 +73,7 @@ TEST_CASE("count statistics: mean, sample sd, histogram", "[analysis]") {
   const CountStats s = count_stats({2, 4, 4, 4, 5, 5, 7, 9});
   REQUIRE(s.n == 8);
   REQUIRE(s.mean == 5.0);
-  REQUIRE_THAT(s.sd, Catch::Matchers::WithinRel(std::sqrt(32.0 / 7.0), 1e-12));
+  REQUIRE_THAT(s.sd, Catch::Matchers::WithinRel(std::sqrt(32.0 / 7.0), tol::round_off));
   REQUIRE(s.histogram == std::vector<std::size_t>{0, 0, 1, 0, 3, 2, 0, 1, 0, 1});
   REQUIRE(std::isnan(count_stats({}).mean));
 }

@@ -6,6 +6,7 @@
 #include "analysis/GraphAdaptor.hpp"
 #include "analysis/Network.hpp"
 #include "analysis/Windows.hpp"
+#include "support/Tolerances.hpp"
 
 using namespace beadpack;
 
@@ -50,7 +51,8 @@ TEST_CASE("a column of spheres spans / the species network sees its own contacts
   REQUIRE(ll.size_distribution == std::vector<std::pair<std::size_t, std::size_t>>{{4, 1}, {5, 1}});
   // Windows: per species the type fractions add up to 1.
   const Windows w = compute_windows(p, c, sensor, 15e-6);
-  REQUIRE_THAT(w.of(0, 0).fraction + w.of(0, 1).fraction, Catch::Matchers::WithinRel(1.0, 1e-12));
+  REQUIRE_THAT(w.of(0, 0).fraction + w.of(0, 1).fraction,
+               Catch::Matchers::WithinRel(1.0, tol::round_off));
   REQUIRE(w.of(1, 0).fraction == 1.0);
   REQUIRE(w.of(1, 0).count == 2);
 }

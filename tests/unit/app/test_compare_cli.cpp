@@ -15,6 +15,7 @@
 #include "stats/HypothesisTests.hpp"
 #include "support/Files.hpp"
 #include "support/Process.hpp"
+#include "support/Tolerances.hpp"
 
 using namespace beadpack;
 using namespace beadpack::test;
@@ -105,10 +106,11 @@ TEST_CASE("compare: runs, skips, statistics, and independence of the thread coun
   const auto& phi = c["metrics"]["packing_fraction.sensor"];
   const double dep_mean = (dep[0] + dep[1] + dep[2]) / 3;
   const double ls_mean = (ls[0] + ls[1] + ls[2]) / 3;
-  CHECK_THAT(phi["deposition"]["mean"].get<double>(), WithinRel(dep_mean, 1e-12));
-  CHECK_THAT(phi["ls"]["difference"].get<double>(), WithinRel(ls_mean - dep_mean, 1e-9));
-  CHECK_THAT(phi["ls"]["welch_p"].get<double>(), WithinRel(stats::welch_test(ls, dep).p, 1e-12));
-  CHECK_THAT(phi["ls"]["ks_p"].get<double>(), WithinRel(stats::ks_test(ls, dep).p, 1e-12));
+  CHECK_THAT(phi["deposition"]["mean"].get<double>(), WithinRel(dep_mean, tol::round_off));
+  CHECK_THAT(phi["ls"]["difference"].get<double>(), WithinRel(ls_mean - dep_mean, tol::two_paths));
+  CHECK_THAT(phi["ls"]["welch_p"].get<double>(),
+             WithinRel(stats::welch_test(ls, dep).p, tol::round_off));
+  CHECK_THAT(phi["ls"]["ks_p"].get<double>(), WithinRel(stats::ks_test(ls, dep).p, tol::round_off));
   CHECK_FALSE(phi.contains("dem"));
   CHECK(c["metrics"].contains("network.L-L.spans"));
   CHECK(c["methods"][1]["wall_s"]["n"] == 3);
@@ -197,7 +199,7 @@ values = [{ L = 0.9, S = 0.1 }, { L = 0.6, S = 0.4 }]
                .get<double>();
   }
   const auto& m = j["points"][1]["methods"]["deposition"]["metrics"]["packing_fraction.sensor"];
-  CHECK_THAT(m["mean"].get<double>(), WithinRel(sum / 2, 1e-12));
+  CHECK_THAT(m["mean"].get<double>(), WithinRel(sum / 2, tol::round_off));
   CHECK(m["n"] == 2);
 }
 

@@ -12,11 +12,13 @@
 #include "io/LammpsDump.hpp"
 #include "support/Files.hpp"
 #include "support/Process.hpp"
+#include "support/Tolerances.hpp"
 
 using namespace beadpack;
 using namespace beadpack::test;
 using namespace beadpack::test::files;
 using Catch::Matchers::Contains;
+using Catch::Matchers::WithinRel;
 
 namespace {
 // 300 beads of 2 mm. The scene's box (1 cm) is smaller than the periodic box ls picks for
@@ -63,7 +65,7 @@ TEST_CASE("a periodic ls run writes its box into packing.dump and continues in i
   const double side = 2.0e-3 * std::cbrt(300.0 * std::numbers::pi / 6.0 / 0.3);
   for (int a = 0; a < 3; ++a) {
     REQUIRE(box1.lower[a] == 0.0);
-    REQUIRE(box1.upper[a] == Approx(side).epsilon(1e-12));
+    REQUIRE_THAT(box1.upper[a], WithinRel(side, tol::round_off));
   }
   REQUIRE(box1.packing.size() == 300);
 
@@ -113,7 +115,8 @@ TEST_CASE("a periodic ls run writes its box into packing.dump and continues in i
     REQUIRE(run4.exit_code == 0);
     const LammpsDump box4 = read_lammps_dump_frame(shifted / "packing.dump", {"A"});
     REQUIRE(box4.lower == Vec3::Zero());
-    for (int a = 0; a < 3; ++a) REQUIRE(box4.upper[a] == Approx(box1.upper[a]).epsilon(1e-12));
+    for (int a = 0; a < 3; ++a)
+      REQUIRE_THAT(box4.upper[a], WithinRel(box1.upper[a], tol::round_off));
     for (const auto& x : box4.packing.x) {
       for (int a = 0; a < 3; ++a) {
         REQUIRE(x[a] >= 0.0);

@@ -5,6 +5,7 @@
 
 #include "core/Errors.hpp"
 #include "core/Invariants.hpp"
+#include "support/Tolerances.hpp"
 
 using namespace beadpack;
 
@@ -16,12 +17,12 @@ TEST_CASE("find_overlaps reports exactly the overlapping pairs, with periodic im
   p.add(Vec3(0.90, 0.5, 0.5), 0.1, 0);   // distance 0.15 through the side: depth 0.05
   p.add(Vec3(0.50, 0.5, 0.5), 0.1, 0);   // clear of both
   p.add(Vec3(0.50, 0.5, 0.70), 0.1, 0);  // touching the previous (overlap 4e-17: round-off)
-  const auto found = find_overlaps(p, 1e-12);
+  const auto found = find_overlaps(p, tol::hard_overlap_rel);
   REQUIRE(found.size() == 1);
   CHECK(found[0].i == 0);
   CHECK(found[0].j == 1);
-  CHECK_THAT(found[0].depth, Catch::Matchers::WithinAbs(0.05, 1e-12));
-  CHECK_THAT(found[0].relative, Catch::Matchers::WithinAbs(0.25, 1e-12));
+  CHECK_THAT(found[0].depth, Catch::Matchers::WithinAbs(0.05, tol::round_off));
+  CHECK_THAT(found[0].relative, Catch::Matchers::WithinAbs(0.25, tol::round_off));
   CHECK(find_overlaps(p, 0.3).empty());
 }
 

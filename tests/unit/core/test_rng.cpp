@@ -5,6 +5,7 @@
 
 #include "core/Rng.hpp"
 #include "core/SizeDistribution.hpp"
+#include "support/Tolerances.hpp"
 
 using namespace beadpack;
 
@@ -75,5 +76,5 @@ TEST_CASE("truncated normal diameters stay in [min, max] with the analytic mean 
   REQUIRE_THAT(mean_volume, Catch::Matchers::WithinRel(d.mean_volume(), 3e-3));
   const auto u = SizeDistribution::uniform(1.0, 2.0);
   // <d³> of U(1,2) = (2⁴ − 1⁴)/4 = 3.75
-  REQUIRE_THAT(u.mean_volume(), Catch::Matchers::WithinRel(M_PI / 6.0 * 3.75, 1e-14));
+  REQUIRE_THAT(u.mean_volume(), Catch::Matchers::WithinRel(M_PI / 6.0 * 3.75, tol::round_off));
 }

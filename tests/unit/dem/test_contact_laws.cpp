@@ -81,7 +81,7 @@ TEST_CASE("tangential spring is rotated into the new tangent plane, length kept"
   Vec3 shear(1e-5, 0, 0);
   const Vec3 n = Vec3(1, 0, 1).normalized();  // the contact has turned by 45°
   law.evaluate(shear, n, Vec3::Zero(), NormalResult{1.0, 1.0, 0.0}, 1e-6);
-  REQUIRE_THAT(shear.dot(n), WithinAbs(0.0, 1e-20));
+  REQUIRE_THAT(shear.dot(n), WithinAbs(0.0, tol::few_ulp * shear.norm()));
   REQUIRE_THAT(shear.norm(), WithinRel(1e-5, tol::round_off));
 }
 
@@ -96,7 +96,7 @@ TEST_CASE("a small turn of the contact keeps the spring's length to round-off (s
     const double length = shear.norm();
     const Vec3 n = Vec3(std::sin(angle), 0, std::cos(angle));
     law.evaluate(shear, n, Vec3::Zero(), NormalResult{1.0, 1.0, 0.0}, 1e-6);
-    REQUIRE_THAT(shear.dot(n), WithinAbs(0.0, 1e-20));
+    REQUIRE_THAT(shear.dot(n), WithinAbs(0.0, tol::few_ulp * length));
     REQUIRE_THAT(shear.norm(), WithinRel(length, tol::round_off));
   }
 }
@@ -108,7 +108,7 @@ TEST_CASE("rolling torque: μ_r R* F_n against the rolling spin, never reversing
   // Fast spin: the full torque, torsion (spin about n) ignored.
   const Vec3 m = law.evaluate(n, Vec3(0, 100.0, 7.0), 1e-3, 2.0, 1.0, 1e-6);
   REQUIRE_THAT(m.y(), WithinRel(-0.1 * 1e-3 * 2.0, tol::round_off));
-  REQUIRE_THAT(m.z(), WithinAbs(0.0, 1e-30));
+  REQUIRE_THAT(m.z(), WithinAbs(0.0, tol::few_ulp * std::abs(m.y())));
   // Slow spin: limited to what stops it in one step, ω/(dt Σ 1/I).
   const Vec3 slow = law.evaluate(n, Vec3(0, 1e-8, 0), 1e-3, 2.0, 1e3, 1e-6);
   REQUIRE_THAT(slow.y(), WithinRel(-1e-8 / (1e-6 * 1e3), tol::round_off));

@@ -7,6 +7,7 @@
 #include "DemFixtures.hpp"
 #include "packers/dem/Insertion.hpp"
 #include "scene/Population.hpp"
+#include "support/Tolerances.hpp"
 
 using namespace beadpack;
 using namespace beadpack::dem;
@@ -34,9 +35,9 @@ TEST_CASE("a layer fills the slab without overlaps, inside the cylinder", "[dem]
     REQUIRE(p.r[i] == 0.5 * pop.diameter[i]);  // pouring order kept
     REQUIRE(p.x[i].z() - p.r[i] >= ins.slab_bottom());
     REQUIRE(p.x[i].z() + p.r[i] <= ins.slab_top());
-    REQUIRE(std::hypot(p.x[i].x(), p.x[i].y()) + p.r[i] <= 0.01 * (1 + 1e-12));
-    REQUIRE(p.v[i].z() < -0.5 + 0.05 + 1e-12);
-    REQUIRE(p.v[i].z() > -0.5 - 0.05 - 1e-12);
+    REQUIRE(std::hypot(p.x[i].x(), p.x[i].y()) + p.r[i] <= 0.01 * (1 + tol::round_off));
+    REQUIRE(p.v[i].z() < -0.5 + 0.05 + tol::round_off);
+    REQUIRE(p.v[i].z() > -0.5 - 0.05 - tol::round_off);
     for (std::size_t j = 0; j < i; ++j) REQUIRE((p.x[i] - p.x[j]).norm() >= p.r[i] + p.r[j]);
   }
   REQUIRE_FALSE(ins.slab_clear(p));

@@ -17,6 +17,7 @@
 #include "packers/dem/ContactLaws.hpp"
 #include "packers/dem/DemModel.hpp"
 #include "packers/dem/Lanes.hpp"
+#include "support/Tolerances.hpp"
 
 using namespace beadpack;
 using namespace beadpack::dem;
@@ -163,12 +164,12 @@ void check_lanes(const N& normal, const Laws& laws) {
   for (std::size_t k = 0; k < in.size(); ++k) {
     // On the Coulomb cone (to round-off) when sliding, inside it when sticking.
     const double limit = laws.tangential.p.mu * std::max(one[k].nr.force, 0.0);
-    const bool slid = one[k].ft.norm() >= limit * (1 - 1e-12);
+    const bool slid = one[k].ft.norm() >= limit * (1 - tol::round_off);
     sliding += slid;
     sticking += !slid;
     pulling += one[k].nr.force < 0.0;
     const double torque = laws.rolling.p.mu_r * in[k].k.r_eff * std::max(one[k].nr.force, 0.0);
-    (one[k].roll.norm() < torque * (1 - 1e-12) ? capped : resisted) += 1;
+    (one[k].roll.norm() < torque * (1 - tol::round_off) ? capped : resisted) += 1;
   }
   CHECK(sliding > 20);
   CHECK(sticking > 20);

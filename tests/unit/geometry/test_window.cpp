@@ -42,7 +42,7 @@ TEST_CASE("window of unequal and gapped spheres from the triangle construction",
   const double g_max = window_max_gap(r1, r2, rc);
   REQUIRE(g_max < 2 * rc);
   REQUIRE(g_max > 1.9 * rc);
-  REQUIRE_THAT(window_radius(r1, r2, r1 + r2 + g_max, rc), WithinAbs(0.0, 1e-9 * r1));
+  REQUIRE_THAT(window_radius(r1, r2, r1 + r2 + g_max, rc), WithinAbs(0.0, tol::geometry * r1));
   REQUIRE(window_radius(r1, r2, r1 + r2 + 2 * rc, rc) == 0.0);
 }
 

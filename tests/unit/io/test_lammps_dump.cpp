@@ -7,6 +7,7 @@
 
 #include "io/LammpsDump.hpp"
 #include "support/Files.hpp"
+#include "support/Tolerances.hpp"
 #include "unit/io/IoTestSupport.hpp"
 
 using namespace beadpack;
@@ -138,12 +139,12 @@ TEST_CASE("LAMMPS dump: scaled coordinates go through the box bounds / diameter 
   const Packing p = read_lammps_dump(dir / "s.dump");
   REQUIRE(p.size() == 2);
   // x = lo + s (hi - lo), each product exact or within one rounding.
-  CHECK_THAT(p.x[0].x(), WithinAbs(-0.01, 1e-18));
-  CHECK_THAT(p.x[0].y(), WithinRel(0.005, 1e-15));
-  CHECK_THAT(p.x[0].z(), WithinRel(0.025, 1e-15));
-  CHECK_THAT(p.x[1].x(), WithinRel(0.005, 1e-15));
-  CHECK_THAT(p.x[1].y(), WithinRel(0.02, 1e-15));
-  CHECK_THAT(p.x[1].z(), WithinRel(0.045, 1e-15));
+  CHECK_THAT(p.x[0].x(), WithinRel(-0.01, tol::few_ulp));
+  CHECK_THAT(p.x[0].y(), WithinRel(0.005, tol::few_ulp));
+  CHECK_THAT(p.x[0].z(), WithinRel(0.025, tol::few_ulp));
+  CHECK_THAT(p.x[1].x(), WithinRel(0.005, tol::few_ulp));
+  CHECK_THAT(p.x[1].y(), WithinRel(0.02, tol::few_ulp));
+  CHECK_THAT(p.x[1].z(), WithinRel(0.045, tol::few_ulp));
   CHECK(p.r == std::vector<double>{0.001, 0.0015});
   CHECK(p.id == std::vector<std::int64_t>{10, 11});
   CHECK(p.species == std::vector<std::uint16_t>{1, 0});

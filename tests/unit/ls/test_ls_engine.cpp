@@ -92,7 +92,7 @@ TEST_CASE("ls engine: momentum is conserved to round-off in a periodic box", "[l
       0.0;  // rescaling conserves momentum too, but test the collisions alone
   LsEngine engine(s, control);
   const Vec3 p0 = engine.momentum();
-  REQUIRE(p0.norm() < 1e-12);
+  REQUIRE(p0.norm() < tol::round_off);
   REQUIRE(engine.run(200000) == LsStop::EventLimit);
   REQUIRE(engine.state().collisions > 100000);
   // Each collision adds equal and opposite kicks; their round-off (~1e-16 of a unit speed)
@@ -161,7 +161,8 @@ TEST_CASE("ls engine: the collision virial gives the Carnahan-Starling pressure 
     INFO("phi " << phi << ": p " << p << ", Carnahan-Starling " << expected);
     REQUIRE_THAT(p, WithinRel(expected, 0.03));
     // No growth, no heating: the energy is conserved exactly by elastic collisions.
-    REQUIRE_THAT(engine.kinetic_energy(), WithinRel(engine.state().kinetic_target, 1e-10));
+    REQUIRE_THAT(engine.kinetic_energy(),
+                 WithinRel(engine.state().kinetic_target, tol::accumulated));
   }
 }
 
@@ -377,7 +378,7 @@ TEST_CASE(
   }
   REQUIRE(engine.state().wall_collisions > 50000);
   const double kt = 2.0 * engine.kinetic_energy() / (3.0 * n);
-  REQUIRE_THAT(kt, WithinRel(1.0, 1e-10));  // elastic walls and pairs: energy conserved
+  REQUIRE_THAT(kt, WithinRel(1.0, tol::accumulated));  // elastic walls and pairs: energy conserved
   const double flux = (engine.state().wall_impulse - j0) / (area * (now() - t0));
   const double p_wall = flux * volume / (n * kt);
   const double p_virial = pressure_sum / windows;

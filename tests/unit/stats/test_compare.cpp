@@ -1,6 +1,7 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <set>
 #include <vector>
 
@@ -45,10 +46,11 @@ TEST_CASE("compare: per-method summaries and differences from the reference", "[
   CHECK(spans.vs_reference[1].welch_p < 0.0);  // undefined: dem has no value
   const auto& phi = c.metrics[1];
   CHECK_THAT(phi.per_method[0].mean, WithinRel(0.61, tol::round_off));
-  CHECK_THAT(phi.vs_reference[1].difference, WithinRel(-0.03, 1e-10));
-  // Equal sds 0.01, n = 3: t = −0.03/√(2·0.0001/3) = −3.674, df = 4, p ≈ 0.0213 (the hand
-  // example of the validation tests); KS: fully separated, p = 2/C(6,3) = 0.1.
-  CHECK_THAT(phi.vs_reference[1].welch_p, WithinRel(0.02131164112875672, 1e-6));
+  CHECK_THAT(phi.vs_reference[1].difference, WithinRel(-0.03, tol::two_paths));
+  // Equal sds 0.01, n = 3: t = −0.03/√(2·0.0001/3) = −3.674, df = 4, p = 1 − √(27/35)·39/35
+  // (the hand example of tests/validation/stats); KS: fully separated, p = 2/C(6,3) = 0.1.
+  CHECK_THAT(phi.vs_reference[1].welch_p,
+             WithinRel(1.0 - std::sqrt(27.0 / 35.0) * 39.0 / 35.0, tol::two_paths));
   CHECK_THAT(phi.vs_reference[1].ks_p, WithinRel(0.1, tol::geometry));
   // ls has one run: no Welch p, but KS is defined (p = 1/4 + ... ≥ 0.5 for 1 vs 3).
   CHECK(phi.vs_reference[2].welch_p < 0.0);

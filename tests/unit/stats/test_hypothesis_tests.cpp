@@ -30,7 +30,7 @@ TEST_CASE("Welch: symmetric in its samples, shift-invariant, p in [0, 1]", "[sta
   for (auto& v : a2) v += 100.0;
   for (auto& v : b2) v += 100.0;
   // Shifting both by 100 changes the means' round-off only (values are O(100)).
-  CHECK_THAT(stats::welch_test(a2, b2).p, WithinRel(ab.p, 1e-10));
+  CHECK_THAT(stats::welch_test(a2, b2).p, WithinRel(ab.p, tol::accumulated));
 }
 
 TEST_CASE("Welch: identical samples give p = 1 / constants compare exactly", "[stats]") {

@@ -59,8 +59,8 @@ TEST_CASE("regress: a changed constant, a missing metric and a missing group fai
 
 TEST_CASE("regress: a KS test that cannot reach alpha stays out of the correction", "[stats]") {
   // 2/C(6, 3) = 0.1 for 3 runs a side; 2/C(10, 5) = 2/252 = 0.0079 for 5.
-  CHECK_THAT(stats::ks_smallest_p(3, 3), WithinRel(0.1, 1e-9));
-  CHECK_THAT(stats::ks_smallest_p(5, 5), WithinRel(2.0 / 252.0, 1e-9));
+  CHECK_THAT(stats::ks_smallest_p(3, 3), WithinRel(0.1, tol::two_paths));
+  CHECK_THAT(stats::ks_smallest_p(5, 5), WithinRel(2.0 / 252.0, tol::two_paths));
   stats::GroupedSamples three;
   three["ls"]["phi"] = {0.64, 0.65, 0.66};
   const auto r3 = stats::regress(stats::make_reference(three), three, 0.01);

@@ -9,6 +9,7 @@
 #include "analysis/Parking.hpp"
 #include "core/Rng.hpp"
 #include "support/Lattices.hpp"
+#include "support/Tolerances.hpp"
 
 using namespace beadpack;
 using Catch::Matchers::WithinAbs;
@@ -52,7 +53,8 @@ TEST_CASE("per-particle small-neighbour counts are checked against the bound", "
   SECTION("a crystal: 8 small neighbours, no violation") {
     const Packing p = test::lattices::periodic_sc_with_centres({4, 4, 4}, 2e-3);
     const Parking k = compute_parking(p, find_contacts(p, 0.0), 2, 1);
-    REQUIRE_THAT(k.size_ratio, Catch::Matchers::WithinRel(1.0 / (std::sqrt(3.0) - 1.0), 1e-12));
+    REQUIRE_THAT(k.size_ratio,
+                 Catch::Matchers::WithinRel(1.0 / (std::sqrt(3.0) - 1.0), tol::round_off));
     REQUIRE(k.max_count == 8);
     REQUIRE(k.violations == 0);
     REQUIRE(k.checked == 64);

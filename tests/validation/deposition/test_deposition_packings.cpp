@@ -117,16 +117,17 @@ TEST_CASE("every sphere off the base rests on at least three supports holding it
   std::size_t off_base = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double r = p.r[i];
-    if (p.x[i].z() - r < 1e-9 * d_large) continue;  // on the base: a plane holds it alone
+    if (p.x[i].z() - r < tol::geometry * d_large) continue;  // on the base: a plane holds it alone
     ++off_base;
     std::vector<Vec3> n;
     for (std::size_t j = 0; j < i; ++j) {
       Vec3 d = p.x[i] - p.x[j];
       d.x() -= p.container.size.x() * std::round(d.x() / p.container.size.x());  // periodic x
-      if (d.norm() - r - p.r[j] < 1e-9 * d_large) n.push_back(d.normalized());
+      if (d.norm() - r - p.r[j] < tol::geometry * d_large) n.push_back(d.normalized());
     }
-    if (p.x[i].y() - r < 1e-9 * d_large) n.push_back(Vec3::UnitY());
-    if (p.container.size.y() - p.x[i].y() - r < 1e-9 * d_large) n.push_back(-Vec3::UnitY());
+    if (p.x[i].y() - r < tol::geometry * d_large) n.push_back(Vec3::UnitY());
+    if (p.container.size.y() - p.x[i].y() - r < tol::geometry * d_large)
+      n.push_back(-Vec3::UnitY());
     INFO("sphere " << i << " at z " << p.x[i].z() << " has " << n.size() << " supports");
     REQUIRE(n.size() >= 3);
     bool held = false;
@@ -137,7 +138,7 @@ TEST_CASE("every sphere off the base rests on at least three supports holding it
           N << n[a], n[b], n[c];
           if (std::abs(N.determinant()) < 1e-12) continue;
           const Vec3 f = N.partialPivLu().solve(Vec3::UnitZ());
-          held = f.minCoeff() >= -1e-9;
+          held = f.minCoeff() >= -tol::geometry;
         }
     CHECK(held);
   }

@@ -23,15 +23,15 @@ TEST_CASE("t-based 95% CI by hand", "[stats][validation]") {
   // [1.036756839, 4.963243161]. The table gives 10 digits: 1e-9 relative.
   const std::vector<double> x{1, 2, 3, 4, 5};
   const auto ci = stats::t_confidence_interval(x, 0.95);
-  CHECK_THAT(ci.low, WithinRel(3.0 - 2.776445105 * std::sqrt(0.5), 1e-9));
-  CHECK_THAT(ci.high, WithinRel(3.0 + 2.776445105 * std::sqrt(0.5), 1e-9));
+  CHECK_THAT(ci.low, WithinRel(3.0 - 2.776445105 * std::sqrt(0.5), tol::printed_digits(10)));
+  CHECK_THAT(ci.high, WithinRel(3.0 + 2.776445105 * std::sqrt(0.5), tol::printed_digits(10)));
   // 99%, n = 2: {0, 2}: mean 1, s = √2, se = 1; t_{0.995, 1} = tan(π(0.995 − 1/2)) =
   // 63.65674116 (Cauchy quantile, exact), interval 1 ± 63.65674116.
   const std::vector<double> two{0, 2};
   const double t1 = std::tan(std::acos(-1.0) * 0.495);
   const auto wide = stats::t_confidence_interval(two, 0.99);
-  CHECK_THAT(wide.high, WithinRel(1.0 + t1, 1e-9));
-  CHECK_THAT(wide.low, WithinRel(1.0 - t1, 1e-9));
+  CHECK_THAT(wide.high, WithinRel(1.0 + t1, tol::two_paths));
+  CHECK_THAT(wide.low, WithinRel(1.0 - t1, tol::two_paths));
   const auto s = stats::summarize(x);
   CHECK_THAT(s.ci_low, WithinRel(ci.low, tol::round_off));
 }

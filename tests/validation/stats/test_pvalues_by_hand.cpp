@@ -61,7 +61,7 @@ TEST_CASE("Welch by hand: unequal variances and sizes, df = 5", "[stats][validat
   const double pi = std::acos(-1.0);
   const double theta = std::atan(1.8);
   const double hand = 1.0 - 2.0 / pi * (theta + 1.8 / 4.24 * (1.0 + (2.0 / 3.0) / 4.24));
-  CHECK_THAT(hand, WithinRel(0.0100716236, 1e-8));  // the digits above
+  CHECK_THAT(hand, WithinRel(0.0100716236, tol::printed_digits(9)));  // the digits above
   CHECK_THAT(r.p, WithinRel(hand, p_tol));
 }
 
@@ -127,7 +127,8 @@ TEST_CASE("Kolmogorov's limit against its published critical values", "[stats][v
   CHECK_THAT(stats::kolmogorov_q(1.6276), WithinAbs(0.01, 5e-6));
   CHECK_THAT(stats::kolmogorov_q(1.2238), WithinAbs(0.10, 5e-5));
   const double q1 = 2.0 * (std::exp(-2.0) - std::exp(-8.0) + std::exp(-18.0) - std::exp(-32.0));
-  CHECK_THAT(stats::kolmogorov_q(1.0), WithinRel(q1, 1e-12));
-  CHECK_THAT(stats::kolmogorov_q(0.5), WithinRel(0.9639452436, 1e-9));  // K(0.5) = 0.0360547564
+  CHECK_THAT(stats::kolmogorov_q(1.0), WithinRel(q1, tol::round_off));
+  CHECK_THAT(stats::kolmogorov_q(0.5),
+             WithinRel(0.9639452436, tol::printed_digits(10)));  // K(0.5) = 0.0360547564
   CHECK(stats::kolmogorov_q(0.0) == 1.0);
 }
