@@ -4,7 +4,9 @@
 # Tests live in tests/<kind>/<area>/*.cpp (kind: unit, conformance, validation; area: the
 # module under test). Each (kind, area) is one Catch2 binary linking only what that area
 # needs, so a module's tests build without the rest; files are globbed, so a new test file
-# needs no edit. Every test case is registered with CTest on its own.
+# needs no edit. Every test case is registered with CTest on its own, labelled with its kind
+# (`ctest -L unit` is the fast loop) and, when its TEST_CASE carries the Catch2 tag [slow]
+# (more than ~20 s on the shared 2-core machine), also `slow` (`ctest -LE slow` skips those).
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
@@ -15,8 +17,7 @@ target_include_directories(beadpack_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(beadpack_test_support PUBLIC Catch2::Catch2 beadpack_core
   PRIVATE beadpack_warnings)
 target_compile_definitions(beadpack_test_support PUBLIC
-  BEADPACK_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BEADPACK_BINARY="${CMAKE_BINARY_DIR}/beadpack"
-  BEADPACK_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+  BEADPACK_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BEADPACK_BINARY="${CMAKE_BINARY_DIR}/beadpack")
 
 # What each area's tests link (beyond core and the test support).
 set(area_libs_core "")
@@ -51,7 +52,25 @@ foreach(kind unit conformance validation)
       add_dependencies(${target} beadpack)  # these tests run the executable
     endif()
     # --warn NoTests: a name filter that matches nothing (a renamed test) fails loudly.
-    catch_discover_tests(${target} TEST_PREFIX "${kind}/${area}: " EXTRA_ARGS --warn NoTests
-      PROPERTIES TIMEOUT 900)
+    # The prefix has no trailing space: the discovery step would drop it.
+    set(prefix "${kind}/${area}:")
+    catch_discover_tests(${target} TEST_PREFIX "${prefix}" EXTRA_ARGS --warn NoTests
+      PROPERTIES TIMEOUT 900 LABELS ${kind})
+    # The [slow] cases get the label `slow` too, from the binary itself each time CTest reads
+    # the tests (after the discovered list), so a new tag needs no edit and no reconfigure.
+    file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${target}_slow_labels.cmake CONTENT
+"if(EXISTS \"$<TARGET_FILE:${target}>\")
+  execute_process(COMMAND \"$<TARGET_FILE:${target}>\" [slow] --list-test-names-only
+    OUTPUT_VARIABLE names RESULT_VARIABLE result ERROR_QUIET)
+  string(REPLACE \"\\n\" \";\" names \"\${names}\")
+  foreach(name IN LISTS names)
+    if(NOT \"\${name}\" STREQUAL \"\")
+      set_tests_properties(\"${prefix}\${name}\" PROPERTIES LABELS \"${kind};slow\")
+    endif()
+  endforeach()
+endif()
+")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+      ${CMAKE_CURRENT_BINARY_DIR}/${target}_slow_labels.cmake)
   endforeach()
 endforeach()

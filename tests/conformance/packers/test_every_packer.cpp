@@ -56,7 +56,7 @@ bool same_packing(const Packing& a, const Packing& b) {
 
 }  // namespace
 
-TEST_CASE("every packer keeps the packer contract", "[conformance]") {
+TEST_CASE("every packer keeps the packer contract", "[conformance][slow]") {
   const Scene scene = parse_scene(small_scene, "conformance.toml");
   for (Method m : {Method::Deposition, Method::Ls, Method::Dem}) {
     const std::string name(method_name(m));

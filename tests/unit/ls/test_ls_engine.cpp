@@ -338,7 +338,7 @@ TEST_CASE("ls engine: the contact scan equals a scalar loop over pair_collision_
 
 TEST_CASE(
     "ls engine: in a walled box the pressure includes the walls and equals the wall momentum flux",
-    "[ls][engine]") {
+    "[ls][engine][slow]") {
   // Dilute hard spheres (no growth) in a box with six walls. The pressure on the walls,
   // measured directly as the momentum they take per unit area and time, gives p_wall =
   // P V/(N kT); by the virial theorem the engine's collision virial with the wall term
