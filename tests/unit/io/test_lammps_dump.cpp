@@ -7,6 +7,7 @@
 
 #include "io/LammpsDump.hpp"
 #include "support/Files.hpp"
+#include "support/Tolerances.hpp"
 #include "unit/io/IoTestSupport.hpp"
 
 using namespace beadpack;
@@ -81,7 +82,7 @@ TEST_CASE("LAMMPS dump: a real LIGGGHTS 3.8 dump with its usual columns, last of
 }
 
 TEST_CASE("LAMMPS dump: the LIGGGHTS 3.8 pour in an 18 mm cylinder is read correctly", "[io]") {
-  const auto frame = read_lammps_dump_frame(test::files::shared_data("liggghts-pour-18mm.dump"));
+  const auto frame = read_lammps_dump_frame(test::files::data_file("liggghts-pour-18mm.dump"));
   const Packing& p = frame.packing;
   REQUIRE(p.size() == 800);
   CHECK(frame.timestep == 152001);
@@ -138,12 +139,12 @@ TEST_CASE("LAMMPS dump: scaled coordinates go through the box bounds / diameter 
   const Packing p = read_lammps_dump(dir / "s.dump");
   REQUIRE(p.size() == 2);
   // x = lo + s (hi - lo), each product exact or within one rounding.
-  CHECK_THAT(p.x[0].x(), WithinAbs(-0.01, 1e-18));
-  CHECK_THAT(p.x[0].y(), WithinRel(0.005, 1e-15));
-  CHECK_THAT(p.x[0].z(), WithinRel(0.025, 1e-15));
-  CHECK_THAT(p.x[1].x(), WithinRel(0.005, 1e-15));
-  CHECK_THAT(p.x[1].y(), WithinRel(0.02, 1e-15));
-  CHECK_THAT(p.x[1].z(), WithinRel(0.045, 1e-15));
+  CHECK_THAT(p.x[0].x(), WithinRel(-0.01, tol::few_ulp));
+  CHECK_THAT(p.x[0].y(), WithinRel(0.005, tol::few_ulp));
+  CHECK_THAT(p.x[0].z(), WithinRel(0.025, tol::few_ulp));
+  CHECK_THAT(p.x[1].x(), WithinRel(0.005, tol::few_ulp));
+  CHECK_THAT(p.x[1].y(), WithinRel(0.02, tol::few_ulp));
+  CHECK_THAT(p.x[1].z(), WithinRel(0.045, tol::few_ulp));
   CHECK(p.r == std::vector<double>{0.001, 0.0015});
   CHECK(p.id == std::vector<std::int64_t>{10, 11});
   CHECK(p.species == std::vector<std::uint16_t>{1, 0});
