@@ -29,7 +29,8 @@ beadpack_module(beadpack_geometry geometry)
 target_link_libraries(beadpack_geometry PUBLIC beadpack_core)
 
 beadpack_module(beadpack_scene scene)
-target_link_libraries(beadpack_scene PUBLIC beadpack_core PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(beadpack_scene PUBLIC beadpack_core nlohmann_json::nlohmann_json
+  PRIVATE tomlplusplus::tomlplusplus)
 
 beadpack_module(beadpack_neighbors neighbors)
 target_link_libraries(beadpack_neighbors PUBLIC beadpack_core)

@@ -19,6 +19,7 @@
 #include "core/Version.hpp"
 #include "io/AtomicFile.hpp"
 #include "scene/SceneFile.hpp"
+#include "scene/SceneJson.hpp"
 #include "stats/Compare.hpp"
 
 namespace beadpack::app {
@@ -27,7 +28,7 @@ namespace {
 
 struct CompareArgs {
   std::string scene;
-  std::string methods = "dem,deposition,ls";
+  std::string methods = names_of(beadpack::methods, ",");
   int seeds = 5;
   std::uint64_t seed = 1;
   std::string out = "compare";
@@ -47,7 +48,8 @@ std::vector<Method> parse_methods(const std::string& list) {
     methods.push_back(parse_method(name));
   }
   if (methods.empty())
-    throw InputError("--methods '" + list + "': name at least one of dem, deposition, ls");
+    throw InputError("--methods '" + list + "': name at least one of " +
+                     names_of(beadpack::methods));
   return methods;
 }
 
@@ -119,7 +121,7 @@ int compare_command(const CompareArgs& args) {
   const stats::Comparison c = stats::compare(samples, stats::default_reference(samples));
   nlohmann::json j;
   j["scene_file"] = args.scene;
-  j["scene"] = nlohmann::json::parse(scene_to_json(scene));
+  j["scene"] = scene_to_json(scene);
   j["revision"] = std::string(git_revision());
   j["base_seed"] = args.seed;
   j["seeds"] = seeds;

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include <omp.h>
 
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -113,7 +114,7 @@ int run_command(const RunArgs& args) {
     if (method != Method::Ls)
       throw InputError("--from " + args.from + ": only --method ls starts from a packing");
     start = read_start_packing(args.from, scene);
-    options.start = &start;
+    options.start = std::cref(start);
   }
   const std::string out =
       args.out.empty() ? "runs/" + scene.name + "-" + args.method + "-" + std::to_string(args.seed)
@@ -133,8 +134,10 @@ void add_run_command(CLI::App& cli, Action& chosen) {
   auto* cmd = cli.add_subcommand("run", "Pack a scene with one method and analyse the packing");
   auto args = std::make_shared<RunArgs>();
   cmd->add_option("SCENE", args->scene, "Scene file (TOML)");
-  cmd->add_option("--method", args->method, "dem | deposition | ls")
-      ->check(CLI::IsMember({"dem", "deposition", "ls"}));
+  std::vector<std::string> method_names;
+  for (const auto& [method, name] : beadpack::methods) method_names.emplace_back(name);
+  cmd->add_option("--method", args->method, names_of(beadpack::methods, " | "))
+      ->check(CLI::IsMember(method_names));
   cmd->add_option("--seed", args->seed, "Seed of the run (one seed, sub-streams per purpose)");
   cmd->add_option("--out", args->out, "Output folder (default runs/<scene>-<method>-<seed>)");
   cmd->add_option("--set", args->overrides, "Override a scene key: section.key=value (repeatable)");

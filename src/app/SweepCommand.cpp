@@ -20,6 +20,7 @@
 #include "core/Version.hpp"
 #include "io/AtomicFile.hpp"
 #include "scene/SceneFile.hpp"
+#include "scene/SceneJson.hpp"
 #include "scene/SweepFile.hpp"
 #include "stats/Compare.hpp"
 
@@ -160,7 +161,7 @@ int sweep_command(const SweepArgs& args) {
     nlohmann::json values = nlohmann::json::object();
     for (const auto& [column, text] : points[p].cells) values[column] = text;
     pj["parameters"] = values;
-    pj["scene"] = nlohmann::json::parse(scene_to_json(scenes[p]));
+    pj["scene"] = scene_to_json(scenes[p]);
     nlohmann::json mj = nlohmann::json::object();
     for (std::size_t m = 0; m < methods.size(); ++m) {
       const Cell& cell = cells[p][m];

@@ -8,6 +8,7 @@
 
 #include "packers/Packer.hpp"
 #include "scene/Scene.hpp"
+#include "scene/SceneJson.hpp"  // scene_from_json reads run.json's "scene" back
 
 namespace beadpack {
 
@@ -16,9 +17,5 @@ namespace beadpack {
 /// scene with every default filled in.
 nlohmann::json run_json(const RunInfo& info, const Scene& scene, std::uint64_t seed,
                         std::size_t particles);
-
-/// The scene embedded in a run.json (or any JSON holding the scene tables), parsed back and
-/// validated like a scene file; `origin` names it in messages.
-Scene scene_from_json(const nlohmann::json& scene_json, const std::string& origin);
 
 }  // namespace beadpack

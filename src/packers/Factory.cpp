@@ -8,27 +8,15 @@
 
 namespace beadpack {
 
-std::string_view method_name(Method method) {
-  switch (method) {
-    case Method::Dem:
-      return "dem";
-    case Method::Deposition:
-      return "deposition";
-    case Method::Ls:
-      return "ls";
-  }
-  return "?";
-}
-
 Method parse_method(std::string_view name) {
-  for (Method m : {Method::Dem, Method::Deposition, Method::Ls}) {
-    if (name == method_name(m)) return m;
-  }
-  throw InputError("unknown method '" + std::string(name) + "': allowed are dem, deposition, ls");
+  if (const auto method = parse_in(methods, name)) return *method;
+  throw InputError("unknown method '" + std::string(name) + "': allowed are " + names_of(methods));
 }
 
-// An enum and a switch rather than a registry: every method is listed here once, and a new
-// enum value does not compile (-Wswitch under -Werror) until it is dispatched.
+// An enum and a switch rather than a registry: every method is dispatched here once, and a
+// new enum value does not compile until it is.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic error "-Wswitch"
 RunResult run_method(Method method, const Scene& scene, std::uint64_t seed, Progress& progress,
                      const RunOptions& options) {
   switch (method) {
@@ -39,7 +27,8 @@ RunResult run_method(Method method, const Scene& scene, std::uint64_t seed, Prog
     case Method::Ls:
       return run_ls(scene, seed, progress, options.start);
   }
-  throw InputError("unknown method");
+  throw std::logic_error("run_method: not a Method");
 }
+#pragma GCC diagnostic pop
 
 }  // namespace beadpack

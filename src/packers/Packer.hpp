@@ -2,7 +2,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -12,6 +14,7 @@
 
 #include "core/Packing.hpp"
 #include "core/Progress.hpp"
+#include "scene/EnumNames.hpp"
 #include "scene/Scene.hpp"
 
 namespace beadpack {
@@ -19,8 +22,33 @@ namespace beadpack {
 /// The three ways of packing one scene.
 enum class Method { Dem, Deposition, Ls };
 
+/// The one list of methods and their names (the command line, run.json, compare, sweep).
+inline constexpr NameTable<Method, 3> methods{{
+    {Method::Dem, "dem"},
+    {Method::Deposition, "deposition"},
+    {Method::Ls, "ls"},
+}};
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic error "-Wswitch"
+namespace method_detail {
+// A new Method does not compile here until it has a case, nor pass the static_assert until
+// `methods` names it (scene/EnumNames.hpp).
+constexpr int covers(Method m) {
+  switch (m) {
+    case Method::Dem:
+    case Method::Deposition:
+    case Method::Ls:
+      return named_in(methods, m);
+  }
+  return -1;
+}
+}  // namespace method_detail
+#pragma GCC diagnostic pop
+static_assert(table_is_complete(methods, &method_detail::covers));
+
 /// "dem", "deposition", "ls".
-std::string_view method_name(Method method);
+constexpr std::string_view method_name(Method method) { return name_in(methods, method); }
 /// The method called `name`; InputError (listing the allowed names) otherwise.
 Method parse_method(std::string_view name);
 
@@ -66,13 +94,17 @@ struct RunResult {
   RunInfo info;
 };
 
+/// A packing to start from, or none (start at random).
+using StartPacking = std::optional<std::reference_wrapper<const Packing>>;
+
 /// Options of one run that are not part of the scene.
 struct RunOptions {
-  const Packing* start = nullptr;  ///< ls: start from this packing (`--from`) instead of at random
+  StartPacking start;  ///< ls: start from this packing (`--from`) instead of at random
 };
 
-/// The one factory: runs `method` on `scene`. A switch over the enum, so adding a method does
-/// not compile (-Werror=switch) until every case is handled.
+/// The one factory: runs `method` on `scene`, which must be valid (validate). A switch over
+/// the enum, so adding a method does not compile (-Wswitch is an error there in every build)
+/// until every case is handled.
 RunResult run_method(Method method, const Scene& scene, std::uint64_t seed, Progress& progress,
                      const RunOptions& options = {});
 

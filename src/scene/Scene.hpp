@@ -4,9 +4,11 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/Container.hpp"
+#include "core/Errors.hpp"
 #include "core/Species.hpp"
 
 namespace beadpack {
@@ -93,8 +95,8 @@ struct AnalysisSettings {
   bool operator==(const AnalysisSettings&) const = default;
 };
 
-/// The one validated input model. Parsed and validated once (scene/SceneFile.hpp): every
-/// later stage may assume every field is in range.
+/// The one validated input model. Parsed and validated once (scene/SceneFile.hpp calls
+/// validate): every later stage may assume every field is in range.
 struct Scene {
   std::string name;
   Container container;
@@ -113,5 +115,25 @@ struct Scene {
   double smallest_diameter() const;
   bool operator==(const Scene&) const = default;
 };
+
+/// A Scene value that is not allowed: `key` is its dotted key ("species[0].density"),
+/// `problem` what is wrong with it ("= 0 is out of range; allowed: > 0").
+class SceneError : public InputError {
+ public:
+  SceneError(std::string key, std::string problem)
+      : InputError(key + ": " + problem), m_key(std::move(key)), m_problem(std::move(problem)) {}
+  const std::string& key() const { return m_key; }
+  const std::string& problem() const { return m_problem; }
+
+ private:
+  std::string m_key;
+  std::string m_problem;
+};
+
+/// Checks every value of `scene` against its rule (scene/SceneRules.hpp) and the rules that
+/// span sections (fractions sum to 1, a bead fits the container); throws SceneError at the
+/// first violation. The scene reader calls it; code that builds a Scene by hand calls it
+/// before handing the Scene to a packer, which trusts it.
+void validate(const Scene& scene);
 
 }  // namespace beadpack

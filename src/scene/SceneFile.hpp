@@ -11,19 +11,18 @@
 
 namespace beadpack {
 
-/// Reads and validates a scene file (TOML, keys of DESIGN.md "Scene file"). `overrides` are
-/// `section.key=value` strings (`--set`), applied before validation and validated the same
-/// way. Throws InputError naming the file, the key (and line), the value and what is allowed.
+/// Reads a scene file (TOML, keys of DESIGN.md "Scene file") and validates it (validate).
+/// `overrides` are `section.key=value` strings (`--set`), applied before validation and validated
+/// the same way. Throws InputError naming the file, the key (and line), the value and what is
+/// allowed.
 Scene load_scene(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
 
 /// The same from text; `origin` names it in messages.
 Scene parse_scene(std::string_view text, const std::string& origin,
                   const std::vector<std::string>& overrides = {});
 
-/// The scene as TOML with every default filled in; parse_scene of it gives the same Scene.
+/// The scene as TOML with every default filled in; parse_scene of it gives the same Scene
+/// (JSON: scene/SceneJson.hpp).
 std::string scene_to_toml(const Scene& scene);
-
-/// The scene as JSON text (the same tables), for run.json; scene_from_json reads it back.
-std::string scene_to_json(const Scene& scene);
 
 }  // namespace beadpack

@@ -4,12 +4,13 @@
 
 #include <toml++/toml.h>
 
-#include <charconv>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/Errors.hpp"
+#include "scene/TomlConvert.hpp"
 
 namespace beadpack {
 
@@ -20,65 +21,31 @@ std::string line_of(const toml::node& node) {
   return src.begin ? " (line " + std::to_string(src.begin.line) + ")" : std::string();
 }
 
-std::string format_double(double v) {
-  // Shortest round-trip text; TOML needs a '.' or an exponent to read it back as a float.
-  char buffer[64];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-  std::string s(buffer, r.ptr);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // "inf"/"nan" contain 'n'
-  return s;
-}
-
-std::string quote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 // A TOML value as inline TOML text, the form `--set key=value` reads back.
 std::string to_toml(const toml::node& node, const std::string& where) {
-  if (const auto* v = node.as_integer()) return std::to_string(v->get());
-  if (const auto* v = node.as_floating_point()) return format_double(v->get());
-  if (const auto* v = node.as_boolean()) return v->get() ? "true" : "false";
-  if (const auto* v = node.as_string()) return quote(v->get());
-  if (const auto* a = node.as_array()) {
-    std::string out = "[";
-    for (std::size_t i = 0; i < a->size(); ++i) {
-      out += (i ? ", " : "") + to_toml(*a->get(i), where);
-    }
-    return out + "]";
+  try {
+    json_of(node);  // throws on a date anywhere inside
+  } catch (const std::logic_error&) {
+    throw InputError(where +
+                     ": a value must be a number, string, boolean, array or inline "
+                     "table (dates are not scene values)");
   }
-  if (const auto* t = node.as_table()) {
-    std::string out = "{ ";
-    bool first = true;
-    for (const auto& [k, v] : *t) {
-      out += (first ? "" : ", ") + std::string(k.str()) + " = " + to_toml(v, where);
-      first = false;
-    }
-    return out + (first ? "}" : " }");
-  }
-  throw InputError(where +
-                   ": a value must be a number, string, boolean, array or inline "
-                   "table (dates are not scene values)");
+  return toml_text(node);
 }
 
 // The sweep.csv cells of one value of `key`.
-std::vector<SweepCell> cells_of(const std::string& key, const toml::node& node,
-                                const std::string& where) {
+std::vector<SweepCell> cells_of(const std::string& key, const toml::node& node) {
   if (const auto* t = node.as_table()) {
     std::vector<SweepCell> cells;
     for (const auto& [k, v] : *t) {
-      auto sub = cells_of(key + "." + std::string(k.str()), v, where);
+      auto sub = cells_of(key + "." + std::string(k.str()), v);
       cells.insert(cells.end(), sub.begin(), sub.end());
     }
     return cells;
   }
   if (const auto* s = node.as_string()) return {{key, s->get()}};
   if (const auto* b = node.as_boolean()) return {{key, b->get() ? "1" : "0"}};
-  return {{key, to_toml(node, where)}};
+  return {{key, json_of(node).dump()}};  // numbers in shortest round-trip form
 }
 
 std::vector<std::string> string_list(const toml::table& root, const std::string& key,
@@ -252,12 +219,12 @@ Sweep parse_sweep(std::string_view text, const std::string& origin,
           }
           for (std::size_t k = 0; k < p.keys.size(); ++k) {
             value.toml.push_back(to_toml(*tuple->get(k), vwhere));
-            const auto cells = cells_of(p.keys[k], *tuple->get(k), vwhere);
+            const auto cells = cells_of(p.keys[k], *tuple->get(k));
             value.cells.insert(value.cells.end(), cells.begin(), cells.end());
           }
         } else {
           value.toml.push_back(to_toml(v, vwhere));
-          value.cells = cells_of(p.keys[0], v, vwhere);
+          value.cells = cells_of(p.keys[0], v);
         }
         p.values.push_back(std::move(value));
       }

@@ -6,6 +6,7 @@
 #include "packers/dem/DemModel.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -15,10 +16,8 @@
 namespace beadpack::dem {
 
 ContactModel make_contact_model(const Material& material) {
-  if (material.cohesion != 0.0) {
-    throw InputError("material.cohesion = " + format_value(material.cohesion) +
-                     ": cohesion is not modelled by dem (only 0 is allowed)");
-  }
+  // validate() refuses cohesion other than 0 (scene/SceneValidation.cpp).
+  assert(material.cohesion == 0.0);
   ContactModel m;
   m.normal = material.normal_model;
   m.friction = material.friction;
@@ -118,16 +117,9 @@ void check_scene_for_dem(const Scene& scene) {
         "stiffness, restitution, friction, ...): scene '" +
         scene.name + "' has none");
   }
-  if (scene.material->cohesion != 0.0) {
-    throw InputError("material.cohesion = " + format_value(scene.material->cohesion) +
-                     ": cohesion is not modelled by dem (only 0 is allowed)");
-  }
+  // Cohesion 0 and gravity > 0 are validate()'s checks (scene/SceneValidation.cpp).
   if (!scene.container.is_cylinder() && scene.container.periodic[2]) {
     throw InputError("container.periodic: z cannot be periodic for dem (gravity acts along -z)");
-  }
-  if (!(scene.dem.gravity > 0.0)) {
-    throw InputError("dem.gravity = " + format_value(scene.dem.gravity) +
-                     ": dem pours beads under gravity, it must be > 0");
   }
 }
 

@@ -23,24 +23,11 @@ namespace beadpack {
 
 namespace {
 
-void validate(const Scene& scene, double d_max) {
-  const auto& s = scene.deposition;
-  if (s.trials < 1) {
-    throw InputError("deposition.trials = " + std::to_string(s.trials) + " must be at least 1");
-  }
-  if (s.max_rolls < 1) {
-    throw InputError("deposition.max_rolls = " + std::to_string(s.max_rolls) +
-                     " must be at least 1");
-  }
+// What deposition needs beyond a valid Scene (validate: the counts, a bead fitting the
+// vessel): a floor to settle on and periodic sides wide enough.
+void check_box_for_deposition(const Scene& scene, double d_max) {
   const Container& c = scene.container;
-  if (c.is_cylinder()) {
-    if (!(c.diameter > d_max)) {
-      throw InputError("container.diameter = " + format_value(c.diameter) +
-                       " m must exceed the largest bead diameter " + format_value(d_max) +
-                       " m for deposition");
-    }
-    return;
-  }
+  if (c.is_cylinder()) return;
   if (c.periodic[2]) {
     throw InputError(
         "container.periodic = [.., .., true] is not allowed for deposition: spheres settle on the "
@@ -49,13 +36,13 @@ void validate(const Scene& scene, double d_max) {
   for (int a = 0; a < 2; ++a) {
     const bool periodic = c.periodic[static_cast<std::size_t>(a)];
     // A periodic side shorter than three diameters would let a sphere touch two images of
-    // one neighbour; a walled side must hold one sphere.
-    const double need = periodic ? 3.0 * d_max : d_max;
+    // one neighbour (a walled side holding one sphere is validate's check).
+    if (!periodic) continue;
+    const double need = 3.0 * d_max;
     if (!(c.size[a] > need)) {
-      throw InputError(
-          std::string("container.size[") + std::to_string(a) + "] = " + format_value(c.size[a]) +
-          " m is too small for deposition: at least " + format_value(need) + " m (" +
-          (periodic ? "three largest diameters on a periodic side" : "one largest diameter") + ")");
+      throw InputError(std::string("container.size[") + std::to_string(a) + "] = " +
+                       format_value(c.size[a]) + " m is too small for deposition: at least " +
+                       format_value(need) + " m (three largest diameters on a periodic side)");
     }
   }
 }
@@ -134,7 +121,7 @@ RunResult run_deposition(const Scene& scene, std::uint64_t seed, Progress& progr
     d_max = std::max(d_max, d);
     solid += d * d * d * std::numbers::pi / 6.0;
   }
-  validate(scene, d_max);
+  check_box_for_deposition(scene, d_max);
 
   const Container& container = scene.container;
   // Sizes the grid's height; a loose guess is enough (taller beds only fill the top cells).

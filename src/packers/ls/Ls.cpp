@@ -51,25 +51,6 @@ constexpr int max_placement_attempts = 200000;
 /// A started packing's radii are scaled to this fraction of the largest overlap-free scale.
 constexpr double start_clearance = 0.999;
 
-void check_settings(const LsSettings& ls) {
-  if (!(ls.growth_rate > 0.0) || !std::isfinite(ls.growth_rate)) {
-    throw InputError("ls.growth_rate = " + format_value(ls.growth_rate) +
-                     ": must be a finite number > 0");
-  }
-  if (!(ls.max_pressure > 1.0)) {
-    throw InputError("ls.max_pressure = " + format_value(ls.max_pressure) +
-                     ": must be > 1 (reduced pressure of an ideal gas)");
-  }
-  if (!(ls.max_collision_rate > 0.0)) {
-    throw InputError("ls.max_collision_rate = " + format_value(ls.max_collision_rate) +
-                     ": must be > 0");
-  }
-  if (!(ls.initial_fraction > 0.0 && ls.initial_fraction <= 0.45)) {
-    throw InputError("ls.initial_fraction = " + format_value(ls.initial_fraction) +
-                     ": must be in (0, 0.45] (a random start cannot be denser)");
-  }
-}
-
 struct Setup {
   LsState state;
   double unit = 1.0;  // d̄, m
@@ -320,11 +301,11 @@ const char* stop_name(LsStop stop) {
 
 }  // namespace
 
-RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, const Packing* start) {
+RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, StartPacking start) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  check_settings(scene.ls);
-  Setup setup = start ? setup_from_packing(scene, *start) : setup_from_scene(scene, seed);
+  // The scene's ls settings were checked by validate() (scene/SceneValidation.cpp).
+  Setup setup = start ? setup_from_packing(scene, start->get()) : setup_from_scene(scene, seed);
   LsState& state = setup.state;
   const std::size_t n = state.particles.size();
   if (setup.periodic_box) {
@@ -434,7 +415,7 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, con
   }
   out.species_names.reserve(scene.species.size());
   for (const auto& sp : scene.species) out.species_names.push_back(sp.name);
-  if (start) out.species_names = start->species_names;
+  if (start) out.species_names = start->get().species_names;
   out.reserve(n);
   const Vec3 lower = final_state.bounds.lower;
   const Vec3 length = final_state.bounds.length();

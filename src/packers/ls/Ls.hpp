@@ -10,6 +10,6 @@ namespace beadpack {
 
 /// Packs `scene` with the ls method (see this folder's files for the algorithm and its papers).
 RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress,
-                 const Packing* start = nullptr);
+                 StartPacking start = std::nullopt);
 
 }  // namespace beadpack

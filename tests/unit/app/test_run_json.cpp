@@ -13,6 +13,9 @@ TEST_CASE("run.json embeds the resolved scene, which parses back to the same Sce
   Scene scene = load_scene(std::string(BEADPACK_SOURCE_DIR) + "/experiments/scenes/quick.toml");
   scene.analysis.gap = 1.0 / 3.0 * 1e-4;  // a value without a short decimal form
   scene.dem.dt_factor = 0.0123456789012345;
+  // Every character JSON must escape, and non-ASCII text (a tab in a name once made run.json
+  // fail to parse).
+  scene.name = "tab\there \x01\x1f\x7f \"quoted\" back\\slash é µ 日本";
   RunInfo info;
   info.method = "dem";
   info.wall_s = 1.5;
@@ -35,5 +38,5 @@ TEST_CASE("run.json embeds the resolved scene, which parses back to the same Sce
   // A box scene with periodic flags survives too.
   Scene box = scene;
   box.container = Container::box(Vec3(0.02, 0.02, 0.05), {true, true, false});
-  REQUIRE(scene_from_json(nlohmann::json::parse(scene_to_json(box)), "run.json") == box);
+  REQUIRE(scene_from_json(scene_to_json(box), "run.json") == box);
 }

@@ -31,14 +31,6 @@ TEST_CASE("dem refuses a scene without [material]", "[dem]") {
   REQUIRE_THROWS_WITH(run_dem(s, 1, quiet), Contains("[material]"));
 }
 
-TEST_CASE("dem refuses cohesion", "[dem]") {
-  Scene s = test::small_pour();
-  s.material->cohesion = 0.1;
-  SilentProgress quiet;
-  REQUIRE_THROWS_AS(run_dem(s, 1, quiet), InputError);
-  REQUIRE_THROWS_WITH(run_dem(s, 1, quiet), Contains("cohesion is not modelled"));
-}
-
 TEST_CASE("dem refuses dt_factor 1.0 naming the key and the limit, unless allowed", "[dem]") {
   Scene s = test::small_pour();
   s.dem.dt_factor = 1.0;

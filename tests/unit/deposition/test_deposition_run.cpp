@@ -30,16 +30,11 @@ Scene mono_box(std::size_t count, Vec3 size, std::array<bool, 3> periodic) {
 
 TEST_CASE("deposition refuses scenes it cannot pack, naming the key", "[deposition]") {
   SilentProgress quiet;
-  Scene s = mono_box(10, Vec3(0.01, 0.01, 0.05), {true, true, false});
-  s.deposition.trials = 0;
-  REQUIRE_THROWS_WITH(run_deposition(s, 1, quiet), Catch::Contains("deposition.trials"));
-  s = mono_box(10, Vec3(0.01, 0.01, 0.05), {true, true, true});
+  // The counts and a bead fitting the vessel are validate()'s checks (tests/unit/scene).
+  Scene s = mono_box(10, Vec3(0.01, 0.01, 0.05), {true, true, true});
   REQUIRE_THROWS_WITH(run_deposition(s, 1, quiet), Catch::Contains("periodic"));
   s = mono_box(10, Vec3(0.0025, 0.01, 0.05), {true, true, false});  // periodic side < 3 d
   REQUIRE_THROWS_AS(run_deposition(s, 1, quiet), InputError);
-  s = mono_box(10, Vec3(0.01, 0.01, 0.05), {false, false, false});
-  s.container = Container::cylinder(0.9e-3, 0.05);  // narrower than a bead
-  REQUIRE_THROWS_WITH(run_deposition(s, 1, quiet), Catch::Contains("container.diameter"));
 }
 
 TEST_CASE("a sphere that needs more roll steps than max_rolls is an error naming it",

@@ -35,15 +35,19 @@ values = [0.1, 0.5, 1]
   CHECK(s.seed == 7);
   const auto points = s.points();
   REQUIRE(points.size() == 6);
+  // The values as toml++ writes them: exact, in 17 significant digits where the shortest
+  // form is shorter (the linked toml++ prints no shorter; scene/TomlConvert.hpp).
   CHECK(points[0].overrides ==
-        std::vector<std::string>{"composition.count=300",
-                                 "composition.volume_fractions={ L = 0.9, S = 0.1 }",
-                                 "material.friction=0.1"});
+        std::vector<std::string>{
+            "composition.count=300",
+            "composition.volume_fractions={ L = 0.90000000000000002, S = 0.10000000000000001 }",
+            "material.friction=0.10000000000000001"});
   CHECK(points[1].overrides.back() == "material.friction=0.5");
   CHECK(points[2].overrides.back() == "material.friction=1");  // integers stay integers
-  CHECK(points[3].overrides[1] == "composition.volume_fractions={ L = 0.7, S = 0.3 }");
+  CHECK(points[3].overrides[1] ==
+        "composition.volume_fractions={ L = 0.69999999999999996, S = 0.29999999999999999 }");
   CHECK(points[5].index == 5);
-  // CSV cells: one per table entry, named key.entry.
+  // CSV cells: one per table entry, named key.entry, numbers in shortest round-trip form.
   REQUIRE(points[4].cells.size() == 3);
   CHECK(points[4].cells[0] == SweepCell{"composition.volume_fractions.L", "0.7"});
   CHECK(points[4].cells[1] == SweepCell{"composition.volume_fractions.S", "0.3"});

@@ -6,6 +6,7 @@
 // packing-generation LS code measured on this machine: 0.640 at γ = 1e-2, 0.648 at 1e-3),
 // denser for a 1:3 binary mixture with 25 vol% small (packing-generation: 0.706 at 1e-2).
 #include <catch2/catch.hpp>
+#include <functional>
 #include <variant>
 
 #include "core/Errors.hpp"
@@ -159,7 +160,7 @@ TEST_CASE("ls: a start packing is compressed from its own positions", "[ls][vali
   Packing start = first.packing;
   for (double& r : start.r) r *= 0.5;
   scene.container = start.container;
-  const RunResult again = run_ls(scene, 7, progress, &start);
+  const RunResult again = run_ls(scene, 7, progress, std::cref(start));
   check_hard_packing(again);
   REQUIRE(again.packing.size() == start.size());
   REQUIRE(again.packing.id == start.id);
@@ -169,8 +170,7 @@ TEST_CASE("ls: a start packing is compressed from its own positions", "[ls][vali
 
 TEST_CASE("ls: settings out of range are refused with the key named", "[ls][validation]") {
   SilentProgress progress;
-  Scene scene = periodic_scene(100, 0.0);
-  REQUIRE_THROWS_WITH(run_ls(scene, 1, progress), Catch::Matchers::Contains("ls.growth_rate"));
-  scene = periodic_scene(5, 1e-2);
+  // ls.growth_rate and the other settings' ranges are validate()'s (tests/unit/scene).
+  Scene scene = periodic_scene(5, 1e-2);
   REQUIRE_THROWS_AS(run_ls(scene, 1, progress), InputError);  // a box too small for 5 beads
 }

@@ -1,0 +1,98 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+//
+// The plain keys of the scene's settings sections, each with its member and its rule: the
+// reader, the writer and validate() all walk these tables, so a key is named once. (The
+// container, the species and the composition have structure of their own and are read,
+// written and checked by hand in scene/.)
+#pragma once
+
+#include <array>
+#include <string_view>
+#include <vector>
+
+#include "scene/Scene.hpp"
+#include "scene/SceneRules.hpp"
+
+namespace beadpack::fields {
+
+template <class S>
+struct Number {
+  std::string_view key;
+  double S::*member;
+  Range rule;
+};
+
+template <class S>
+struct Integer {
+  std::string_view key;
+  int S::*member;
+  IntRange rule;
+};
+
+template <class S>
+struct Flag {
+  std::string_view key;
+  bool S::*member;
+};
+
+inline constexpr std::array<Number<Material>, 8> material{{
+    {"youngs_modulus", &Material::youngs_modulus, rules::positive},
+    {"poisson_ratio", &Material::poisson_ratio, rules::poisson_ratio},
+    {"stiffness", &Material::stiffness, rules::positive},
+    {"restitution", &Material::restitution, rules::restitution},
+    {"friction", &Material::friction, rules::non_negative},
+    {"wall_friction", &Material::wall_friction, rules::non_negative},
+    {"rolling_friction", &Material::rolling_friction, rules::non_negative},
+    {"cohesion", &Material::cohesion, rules::non_negative},
+}};
+
+inline constexpr std::array<Number<DemSettings>, 8> dem{{
+    {"dt_factor", &DemSettings::dt_factor, rules::positive},
+    {"settle_speed", &DemSettings::settle_speed, rules::positive},
+    {"max_time", &DemSettings::max_time, rules::positive},
+    {"insert_speed", &DemSettings::insert_speed, rules::non_negative},
+    {"insert_speed_spread", &DemSettings::insert_speed_spread, rules::non_negative},
+    {"skin", &DemSettings::skin, rules::positive},
+    {"settle_window", &DemSettings::settle_window, rules::positive},
+    {"gravity", &DemSettings::gravity, rules::positive},
+}};
+inline constexpr std::array<Flag<DemSettings>, 1> dem_flags{{
+    {"allow_unstable", &DemSettings::allow_unstable},
+}};
+
+inline constexpr std::array<Integer<DepositionSettings>, 2> deposition{{
+    {"trials", &DepositionSettings::trials, rules::trials},
+    {"max_rolls", &DepositionSettings::max_rolls, rules::max_rolls},
+}};
+
+inline constexpr std::array<Number<LsSettings>, 4> ls{{
+    {"growth_rate", &LsSettings::growth_rate, rules::positive},
+    {"max_pressure", &LsSettings::max_pressure, rules::reduced_pressure},
+    {"max_collision_rate", &LsSettings::max_collision_rate, rules::positive},
+    {"initial_fraction", &LsSettings::initial_fraction, rules::start_fraction},
+}};
+
+inline constexpr std::array<Number<AnalysisSettings::Capillary>, 3> capillary{{
+    {"surface_tension", &AnalysisSettings::Capillary::surface_tension, rules::positive},
+    {"contact_angle", &AnalysisSettings::Capillary::contact_angle, rules::angle_deg},
+    {"pressure", &AnalysisSettings::Capillary::pressure, rules::positive},
+}};
+
+inline constexpr std::array<Number<AnalysisSettings::SensorInset>, 3> sensor_inset{{
+    {"wall", &AnalysisSettings::SensorInset::wall, rules::non_negative},
+    {"base", &AnalysisSettings::SensorInset::base, rules::non_negative},
+    {"top", &AnalysisSettings::SensorInset::top, rules::non_negative},
+}};
+
+inline constexpr std::array<Integer<AnalysisSettings>, 1> analysis{{
+    {"parking_trials", &AnalysisSettings::parking_trials, rules::parking_trials},
+}};
+/// analysis.gap, m (optional).
+inline constexpr Range gap = rules::non_negative;
+
+/// validate()'s check of the species alone: the reader needs their names unique before it
+/// can read the fractions keyed by them.
+void check_species(const std::vector<Species>& species);
+
+}  // namespace beadpack::fields

@@ -1,0 +1,181 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+//
+// validate(Scene): the one place where scene values are checked. The reader checks only
+// that a key has the right type; what values it may take is decided here, for a scene read
+// from a file and for one built in code alike.
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "scene/Scene.hpp"
+#include "scene/SceneFields.hpp"
+
+namespace beadpack {
+
+namespace {
+
+std::string joined(std::string_view prefix, std::string_view key) {
+  return std::string(prefix) + "." + std::string(key);
+}
+
+void check(double value, const std::string& key, const Range& rule) {
+  if (!std::isfinite(value))
+    throw SceneError(key, "= " + format_value(value) + " is not finite; allowed: " + rule.text());
+  if (!rule.contains(value))
+    throw SceneError(key, "= " + format_value(value) + " is out of range; allowed: " + rule.text());
+}
+
+void check(std::int64_t value, const std::string& key, const IntRange& rule) {
+  if (!rule.contains(value))
+    throw SceneError(key,
+                     "= " + std::to_string(value) + " is out of range; allowed: " + rule.text());
+}
+
+template <class S, std::size_t N>
+void check_all(const S& section, std::string_view prefix,
+               const std::array<fields::Number<S>, N>& table) {
+  for (const auto& f : table) check(section.*f.member, joined(prefix, f.key), f.rule);
+}
+
+template <class S, std::size_t N>
+void check_all(const S& section, std::string_view prefix,
+               const std::array<fields::Integer<S>, N>& table) {
+  for (const auto& f : table) check(std::int64_t{section.*f.member}, joined(prefix, f.key), f.rule);
+}
+
+void check_container(const Container& c) {
+  if (c.is_cylinder()) {
+    check(c.diameter, "container.diameter", rules::positive);
+    check(c.height, "container.height", rules::positive);
+    return;
+  }
+  for (int a = 0; a < 3; ++a) check(c.size[a], "container.size", rules::positive);
+}
+
+void check_distribution(const SizeDistribution& d, const std::string& key) {
+  using Kind = SizeDistribution::Kind;
+  if (d.kind == Kind::Fixed) {
+    check(d.value, key + ".value", rules::positive);
+    return;
+  }
+  if (d.kind == Kind::Normal) {
+    check(d.mean, key + ".mean", rules::positive);
+    check(d.sd, key + ".sd", rules::positive);
+  }
+  check(d.min, key + ".min", rules::positive);
+  check(d.max, key + ".max", rules::positive);
+  if (!(d.min < d.max)) {
+    throw SceneError(key + ".min", "= " + format_value(d.min) +
+                                       " must be less than max = " + format_value(d.max));
+  }
+  if (d.kind == Kind::Normal && (d.mean < d.min || d.mean > d.max)) {
+    throw SceneError(key + ".mean", "= " + format_value(d.mean) + " must lie in [min, max] = [" +
+                                        format_value(d.min) + ", " + format_value(d.max) + "]");
+  }
+}
+
+}  // namespace
+
+void fields::check_species(const std::vector<Species>& species) {
+  if (species.empty())
+    throw SceneError("species", "is missing or empty: give at least one [[species]] table");
+  for (std::size_t k = 0; k < species.size(); ++k) {
+    const std::string key = "species[" + std::to_string(k) + "]";
+    const Species& s = species[k];
+    if (s.name.empty())
+      throw SceneError(key + ".name", "is missing or empty (a species needs a name, e.g. \"L\")");
+    for (std::size_t j = 0; j < k; ++j) {
+      if (species[j].name == s.name)
+        throw SceneError(key + ".name", "= \"" + s.name + "\" is defined twice");
+    }
+    check(s.density, key + ".density", rules::positive);
+    check_distribution(s.diameter, key + ".diameter");
+  }
+}
+
+namespace {
+
+void check_composition(const Composition& c, const std::vector<Species>& species,
+                       const Container& container) {
+  if (c.volume_fractions.size() != species.size()) {
+    throw SceneError("composition.volume_fractions",
+                     "holds " + std::to_string(c.volume_fractions.size()) + " fractions for " +
+                         std::to_string(species.size()) + " species");
+  }
+  for (std::size_t k = 0; k < species.size(); ++k) {
+    check(c.volume_fractions[k], "composition.volume_fractions." + species[k].name,
+          rules::unit_interval);
+  }
+  const double sum = std::accumulate(c.volume_fractions.begin(), c.volume_fractions.end(), 0.0);
+  // Fractions written to a few digits (0.333, 0.667) are accepted; anything further off is
+  // a mistake, not round-off.
+  if (std::abs(sum - 1.0) > 1e-6) {
+    throw SceneError("composition.volume_fractions",
+                     "sum to " + format_value(sum) + "; they must sum to 1");
+  }
+  if (c.count.has_value() == c.fill_height.has_value()) {
+    throw SceneError("composition.count",
+                     "give exactly one of count (number of beads) and fill_height (m)");
+  }
+  if (c.count) {
+    // A count beyond int64 is out of range anyway; clamp so the message shows a number.
+    const auto n = static_cast<std::int64_t>(std::min<std::size_t>(*c.count, INT64_MAX));
+    check(n, "composition.count", rules::count);
+  }
+  if (c.fill_height) {
+    check(*c.fill_height, "composition.fill_height", rules::positive);
+    if (*c.fill_height > container.top()) {
+      throw SceneError("composition.fill_height", "= " + format_value(*c.fill_height) +
+                                                      " m is above the container top (" +
+                                                      format_value(container.top()) + " m)");
+    }
+  }
+}
+
+void check_material(const Material& m) {
+  check_all(m, "material", fields::material);
+  if (m.cohesion != 0.0) {
+    throw SceneError("material.cohesion", "= " + format_value(m.cohesion) +
+                                              ": cohesion is not modelled (beadpack models dry, "
+                                              "cohesionless beads, as the paper does); allowed: 0");
+  }
+}
+
+// Every bead must fit the vessel across and below its top.
+void check_fit(const Scene& s) {
+  const double largest = s.largest_diameter();
+  const double room =
+      s.container.is_cylinder() ? s.container.diameter : s.container.size.minCoeff();
+  for (std::size_t k = 0; k < s.species.size(); ++k) {
+    if (s.species[k].diameter.largest() >= room) {
+      throw SceneError("species[" + std::to_string(k) + "].diameter",
+                       "a bead of " + format_value(s.species[k].diameter.largest()) +
+                           " m does not fit the container (" + format_value(room) + " m across)");
+    }
+  }
+  if (s.container.top() <= largest) {
+    throw SceneError("container", "is " + format_value(s.container.top()) +
+                                      " m high, not more than the largest bead (" +
+                                      format_value(largest) + " m)");
+  }
+}
+
+}  // namespace
+
+void validate(const Scene& s) {
+  check_container(s.container);
+  fields::check_species(s.species);
+  check_composition(s.composition, s.species, s.container);
+  if (s.material) check_material(*s.material);
+  check_all(s.dem, "dem", fields::dem);
+  check_all(s.deposition, "deposition", fields::deposition);
+  check_all(s.ls, "ls", fields::ls);
+  check_all(s.analysis.capillary, "analysis.capillary", fields::capillary);
+  if (s.analysis.gap) check(*s.analysis.gap, "analysis.gap", fields::gap);
+  check_all(s.analysis.sensor_inset, "analysis.sensor_inset", fields::sensor_inset);
+  check_all(s.analysis, "analysis", fields::analysis);
+  check_fit(s);
+}
+
+}  // namespace beadpack
