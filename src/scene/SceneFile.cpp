@@ -371,54 +371,32 @@ Composition read_composition(TableReader& root, const std::vector<Species>& spec
   return c;
 }
 
-Material read_material(const toml::table& table, const std::string& origin) {
-  TableReader t(table, "material", origin);
-  Material m;
-  m.normal_model = t.choice("normal_model", std::optional(m.normal_model), normal_model_names);
-  read_all(t, m, fields::material);
+// A settings section: `extra` reads what is not a plain key (a named choice), then the plain
+// keys of each of `tables`; every other key is an error.
+template <class S, class Extra, class... Tables>
+S read_section(const toml::table& table, const std::string& path, const std::string& origin,
+               Extra&& extra, const Tables&... tables) {
+  TableReader t(table, path, origin);
+  S section;
+  extra(t, section);
+  (read_all(t, section, tables), ...);
   t.finish();
-  return m;
+  return section;
 }
 
-DemSettings read_dem(const toml::table& table, const std::string& origin) {
-  TableReader t(table, "dem", origin);
-  DemSettings d;
-  read_all(t, d, fields::dem);
-  read_all(t, d, fields::dem_flags);
-  t.finish();
-  return d;
-}
-
-DepositionSettings read_deposition(const toml::table& table, const std::string& origin) {
-  TableReader t(table, "deposition", origin);
-  DepositionSettings d;
-  read_all(t, d, fields::deposition);
-  t.finish();
-  return d;
-}
-
-LsSettings read_ls(const toml::table& table, const std::string& origin) {
-  TableReader t(table, "ls", origin);
-  LsSettings l;
-  l.boundary = t.choice("boundary", std::optional(l.boundary), ls_boundary_names);
-  read_all(t, l, fields::ls);
-  t.finish();
-  return l;
-}
+constexpr auto nothing_else = [](TableReader&, auto&) {};
 
 AnalysisSettings read_analysis(const toml::table& table, const std::string& origin) {
   TableReader t(table, "analysis", origin);
   AnalysisSettings a;
   if (const toml::table* cap = t.table("capillary")) {
-    TableReader c(*cap, "analysis.capillary", origin);
-    read_all(c, a.capillary, fields::capillary);
-    c.finish();
+    a.capillary = read_section<AnalysisSettings::Capillary>(*cap, "analysis.capillary", origin,
+                                                            nothing_else, fields::capillary);
   }
   a.gap = t.optional_number("gap");
   if (const toml::table* inset = t.table("sensor_inset")) {
-    TableReader s(*inset, "analysis.sensor_inset", origin);
-    read_all(s, a.sensor_inset, fields::sensor_inset);
-    s.finish();
+    a.sensor_inset = read_section<AnalysisSettings::SensorInset>(
+        *inset, "analysis.sensor_inset", origin, nothing_else, fields::sensor_inset);
   }
   read_all(t, a, fields::analysis);
   t.finish();
@@ -498,10 +476,29 @@ Scene scene_from_table(const toml::table& root, const std::string& origin,
     s.species = read_species(r);
     fields::check_species(s.species);
     s.composition = read_composition(r, s.species);
-    if (const toml::table* t = r.table("material")) s.material = read_material(*t, origin);
-    if (const toml::table* t = r.table("dem")) s.dem = read_dem(*t, origin);
-    if (const toml::table* t = r.table("deposition")) s.deposition = read_deposition(*t, origin);
-    if (const toml::table* t = r.table("ls")) s.ls = read_ls(*t, origin);
+    if (const toml::table* t = r.table("material")) {
+      s.material = read_section<Material>(
+          *t, "material", origin,
+          [](TableReader& m, Material& out) {
+            out.normal_model =
+                m.choice("normal_model", std::optional(out.normal_model), normal_model_names);
+          },
+          fields::material);
+    }
+    if (const toml::table* t = r.table("dem"))
+      s.dem = read_section<DemSettings>(*t, "dem", origin, nothing_else, fields::dem,
+                                        fields::dem_flags);
+    if (const toml::table* t = r.table("deposition"))
+      s.deposition = read_section<DepositionSettings>(*t, "deposition", origin, nothing_else,
+                                                      fields::deposition);
+    if (const toml::table* t = r.table("ls")) {
+      s.ls = read_section<LsSettings>(
+          *t, "ls", origin,
+          [](TableReader& l, LsSettings& out) {
+            out.boundary = l.choice("boundary", std::optional(out.boundary), ls_boundary_names);
+          },
+          fields::ls);
+    }
     if (const toml::table* t = r.table("analysis")) s.analysis = read_analysis(*t, origin);
     r.finish();
     validate(s);

@@ -20,11 +20,11 @@ using namespace beadpack::test::files;
 using Catch::Matchers::Contains;
 
 namespace {
-// 30 of the paper's beads in a 15 mm cylinder: deposition packs them in well under a second.
+// 800 of the paper's beads in a 15 mm cylinder: deposition packs them in well under a second.
 // The name is written with TOML's \t escape: a tab.
 const std::string tiny_scene = test::paper_binary_scene_opening("tab\\there", 0.015, 0.05) +
                                "[composition]\nvolume_fractions = { L = 0.9, S = 0.1 }\n"
-                               "count = 30\n";
+                               "count = 800\n";
 }  // namespace
 
 TEST_CASE("a scene named with a tab runs and writes a valid run.json", "[cli]") {
