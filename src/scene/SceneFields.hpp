@@ -79,10 +79,10 @@ inline constexpr std::array<Number<AnalysisSettings::Capillary>, 3> capillary{{
     {"pressure", &AnalysisSettings::Capillary::pressure, rules::positive},
 }};
 
-inline constexpr std::array<Number<AnalysisSettings::SensorInset>, 3> sensor_inset{{
-    {"wall", &AnalysisSettings::SensorInset::wall, rules::non_negative},
-    {"base", &AnalysisSettings::SensorInset::base, rules::non_negative},
-    {"top", &AnalysisSettings::SensorInset::top, rules::non_negative},
+inline constexpr std::array<Number<RegionInset>, 3> sensor_inset{{
+    {"wall", &RegionInset::wall, rules::non_negative},
+    {"base", &RegionInset::base, rules::non_negative},
+    {"top", &RegionInset::top, rules::non_negative},
 }};
 
 inline constexpr std::array<Integer<AnalysisSettings>, 1> analysis{{
