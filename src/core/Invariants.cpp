@@ -76,6 +76,8 @@ struct CellKeyHash {
   }
 };
 
+// Its own minimum image too (round to nearest, by division), not neighbors/Domain's: an
+// oracle that shared the formula it checks would share its mistakes.
 Vec3 separation(const Packing& p, const Vec3& d) {
   Vec3 s = d;
   if (p.container.shape == Container::Shape::Box) {

@@ -56,7 +56,9 @@ namespace {
 // standardised variable follow by parts (yφ(y) = −φ'(y)) from m_0 = 1, m_1 = (φ(α) − φ(β))/Z:
 // m_k = (k − 1)·m_{k−2} + (α^{k−1}φ(α) − β^{k−1}φ(β))/Z. Z comes from the tail on the side of
 // the interval (erfc), so that an interval far in one tail keeps its digits. (It replaced
-// Simpson's rule on 2000 intervals, which agreed to ~1e-12 relative.)
+// Simpson's rule on 2000 intervals: measured against 40-digit quadrature, the closed form
+// is within 1e-15 relative and Simpson within 4e-15 on the scenes' bead sizes, 9e-14 in a
+// far tail.)
 double truncated_normal_moment(const SizeDistribution& d, int power) {
   const double alpha = (d.min - d.mean) / d.sd;
   const double beta = (d.max - d.mean) / d.sd;

@@ -34,6 +34,11 @@ double bisect_sign_change(F&& f, double lo, double hi, double f_lo) {
 }
 
 /// The extremum of f on [lo, hi] by golden-section search (the minimum when `minimum`).
+// Kept instead of boost::math::tools::brent_find_minima (tried with digits/2 bits, the most
+// a minimum's location can be resolved to): Brent stops at other points, and the roots
+// bisected from them then change the bits of packings — measured, the 40000-sphere
+// paper-binary-35mm-25 deposition (seed 3) had one sphere move by 3e-18 m in x and 7e-18 m in
+// z (an ulp), the other 39999 identical. Deposition packings must stay bit-identical.
 template <class F>
 double golden_extremum(F&& f, double lo, double hi, bool minimum) {
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);

@@ -52,6 +52,11 @@ double cap_below(double t, double r) {
 }
 
 // Gauss–Legendre of order 24 from Boost.Math (nodes and weights computed once, on first use).
+// It replaced a Newton iteration of our own: its weights are nearer the 40-digit ones (at most
+// 1.1e-16 off, against 1.5e-16), and on the exact cases (a coaxial cut, a sphere on a box's
+// edge or corner) its volumes err by at most 4e-16 relative, against 1e-15; the analysis
+// figures moved by an ulp at most (the sensor φ of the quick ls and the 18 mm ls and dem
+// packings of experiments/scripts/same_bits.sh).
 using GaussLegendre = boost::math::quadrature::gauss<double, 24>;
 
 // ∫ f over [a, b], split at `breaks`, each piece by Gauss–Legendre after z = a + (b − a)

@@ -10,10 +10,12 @@
 
 namespace beadpack {
 
-/// The integer nearest `x`, ties to even, without a branch or a libm call: adding and
-/// subtracting 1.5·2^52 rounds to an integer in IEEE double arithmetic (valid for |x| < 2^51;
-/// the build must not use -ffast-math, which would fold it away). `T` is double or a GCC
-/// vector of doubles (the lanes of packers/ls/ContactScan.cpp), the same operations in each.
+/// The integer nearest `x`, ties to even, without a branch or a libm call (std::round is one;
+/// in the LS event loop a pair straddling a periodic face is common, and a mispredicted branch
+/// per axis cost more than the collision time): adding and subtracting 1.5·2^52 rounds to an
+/// integer in IEEE double arithmetic (valid for |x| < 2^51; the build must not use
+/// -ffast-math, which would fold it away). `T` is double or a GCC vector of doubles (the
+/// lanes of packers/ls/ContactScan.cpp), the same operations in each.
 template <class T>
 [[gnu::always_inline]] inline T nearest_integer(T x) {
   constexpr double magic = 6755399441055744.0;  // 1.5·2^52
