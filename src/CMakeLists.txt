@@ -32,7 +32,7 @@ macro(beadpack_module name dir)
 endmacro()
 
 beadpack_module(beadpack_geometry geometry)
-target_link_libraries(beadpack_geometry PUBLIC beadpack_core)
+target_link_libraries(beadpack_geometry PUBLIC beadpack_core PRIVATE Boost::headers)
 
 beadpack_module(beadpack_scene scene)
 target_link_libraries(beadpack_scene PUBLIC beadpack_core PRIVATE tomlplusplus::tomlplusplus)
