@@ -95,9 +95,9 @@ struct DimensionlessModes {
 
 // What every normal law provides, beside its Params: constants(r_eff, m_eff) (what depends
 // only on the pair, at each list build), evaluate(constants, overlap, rate) (a template over
-// the number type), evaluate(ContactGeometry) (the walls), contact_duration(m_eff, r_eff,
-// speed) (the time step) and modes() (the stability limit). NormalLaw (DemModel.hpp) lists
-// them; the kernels, the walls and the time step are derived from that list.
+// the number type), contact_duration(m_eff, r_eff, speed) (the time step) and modes() (the
+// stability limit). NormalLaw (DemModel.hpp) lists them; the kernels, the walls and the time
+// step are derived from that list.
 
 /// Hertz normal law with speed-independent restitution.
 struct HertzNormal {
@@ -135,9 +135,6 @@ struct HertzNormal {
     return {k_n * overlap + gamma_n * rate, tangential_stiffness_ratio * k_n,
             gamma_n * p.tangential_damping_ratio};
   }
-  BEADPACK_HOT_INLINE NormalResult evaluate(const ContactGeometry& c) const {
-    return evaluate(constants(c.r_eff, c.m_eff), c.overlap, c.overlap_rate);
-  }
 
   /// Duration of a head-on impact at `speed` (m/s) of bodies of effective mass `m_eff` (kg)
   /// and radius `r_eff` (m), damping included, s (Johnson, Contact Mechanics (1985) §11.4).
@@ -169,14 +166,18 @@ struct LinearNormal {
     return {c.stiffness * overlap + c.damping * rate, kt_ratio * c.stiffness,
             c.damping * std::sqrt(kt_ratio)};
   }
-  BEADPACK_HOT_INLINE NormalResult evaluate(const ContactGeometry& c) const {
-    return evaluate(constants(c.r_eff, c.m_eff), c.overlap, c.overlap_rate);
-  }
 
   /// Duration of a contact (π over the damped frequency, at any speed), s.
   double contact_duration(double m_eff, double r_eff, double speed) const;
   DimensionlessModes modes() const;
 };
+
+/// The force of normal law `law` at one contact given by its geometry, its constants computed
+/// on the spot (the walls, whose contacts have no list entry to keep them in).
+template <class Normal>
+BEADPACK_HOT_INLINE NormalResult evaluate_contact(const Normal& law, const ContactGeometry& c) {
+  return law.evaluate(law.constants(c.r_eff, c.m_eff), c.overlap, c.overlap_rate);
+}
 
 /// Tangential spring with history and a Coulomb slider.
 struct TangentialSpring {

@@ -50,7 +50,7 @@ struct WallForces {
           touched |= 1u << slot;
           const Vec3 v_c = vi + (ri * wi).cross(nrm);
           const double rate = v_c.dot(nrm);
-          const NormalResult nr = normal.evaluate({overlap, rate, 1.0 / inv_mass[i], ri});
+          const NormalResult nr = evaluate_contact(normal, {overlap, rate, 1.0 / inv_mass[i], ri});
           f -= nr.force * nrm;
           if constexpr (Tangential) {
             const Vec3 v_t = v_c - rate * nrm;

@@ -54,7 +54,7 @@ TEST_CASE("linear damping ratio: e = exp(−π ξ/√(1−ξ²))", "[dem][laws]"
 TEST_CASE("Hertz normal force is 4/3 Y* √R* δ^{3/2} at rest", "[dem][laws]") {
   const HertzNormal law{{5e6, 2e6, 0.0, 1.0, 0.3}};
   const ContactGeometry g{1e-5, 0.0, 1e-5, 1e-3};
-  const NormalResult r = law.evaluate(g);
+  const NormalResult r = evaluate_contact(law, g);
   REQUIRE_THAT(r.force,
                WithinRel(4.0 / 3.0 * 5e6 * std::sqrt(1e-3) * std::pow(1e-5, 1.5), tol::round_off));
   // Mindlin: k_t = 8 G* √(R* δ).
