@@ -101,6 +101,7 @@ Output one_at_a_time(const N& normal, const Laws& laws, const Input& c) {
   return o;
 }
 
+#if BEADPACK_VECTOR_LANES
 bool same_bits(double a, double b) {
   return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
@@ -112,6 +113,7 @@ bool same_bits(const Output& a, const Output& b) {
          same_bits(a.nr.gamma_t, b.nr.gamma_t) && same_bits(a.shear, b.shear) &&
          same_bits(a.ft, b.ft) && same_bits(a.roll, b.roll);
 }
+#endif
 
 // Bead pairs of 1 mm radius (1660 kg/m³, the paper's NaCl) at dt = 1 µs, cycling through the
 // cases of every branch: a spring that is zero, nearly in the tangent plane (the series turn)
