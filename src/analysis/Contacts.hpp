@@ -31,11 +31,11 @@ struct Contacts {
   std::size_t size() const { return i.size(); }
 };
 
-/// The neighbour-search domain of a packing: the container's, widened on closed axes to hold
+/// The neighbor-search domain of a packing: the container's, widened on closed axes to hold
 /// every sphere (a dump may have beads above the nominal container top).
 Domain packing_domain(const Packing& packing);
 
-/// Contacts at `gap` (m, ≥ 0) from the shared neighbour builder (skin = gap): O(N).
+/// Contacts at `gap` (m, ≥ 0) from the shared neighbor builder (skin = gap): O(N).
 Contacts find_contacts(const Packing& packing, double gap);
 
 }  // namespace beadpack

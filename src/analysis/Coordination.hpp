@@ -26,7 +26,7 @@ struct CountStats {
 
 CountStats count_stats(const std::vector<std::uint32_t>& values);
 
-/// Neighbour counts per particle and species: `counts[i * species + s]` is the number of
+/// Neighbor counts per particle and species: `counts[i * species + s]` is the number of
 /// contacts of particle i with particles of species s. `exact_only` keeps gap-0 contacts.
 std::vector<std::uint32_t> contact_counts(const Packing& packing, const Contacts& contacts,
                                           bool exact_only);

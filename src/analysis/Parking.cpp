@@ -300,7 +300,7 @@ Parking compute_parking(const Packing& packing, const Contacts& contacts, int tr
   out.parking = random_parking_number(out.size_ratio, trials, seed);
   out.upper_bound = parking_upper_bound(out.size_ratio);
 
-  // Per large particle: small neighbours with centres at distances in [ρ_min, ρ_max] and
+  // Per large particle: small neighbors with centres at distances in [ρ_min, ρ_max] and
   // radii ≥ r_min, pairwise ≥ 2 r_min apart (no overlap), have angular separations θ with
   // 2 ρ_max² (1 − cos θ) ≥ 4 r_min² − (ρ_max − ρ_min)², which bounds their number.
   struct Shell {

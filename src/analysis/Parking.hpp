@@ -37,7 +37,7 @@ ParkingNumber random_parking_number(double size_ratio, int trials, std::uint64_t
 
 /// The parking figures of a packing: its size ratio (mean diameters of the large and small
 /// species), the random parking number and the bound at that ratio, and for each large
-/// particle its small neighbours (contacts at the analysis gap) against the bound that holds
+/// particle its small neighbors (contacts at the analysis gap) against the bound that holds
 /// for the radii and centre distances it actually has.
 struct Parking {
   std::size_t large = 0;  ///< species index
@@ -45,7 +45,7 @@ struct Parking {
   double size_ratio = 1.0;
   ParkingNumber parking;
   int upper_bound = 0;
-  std::size_t max_count = 0;   ///< most small neighbours of one large particle
+  std::size_t max_count = 0;   ///< most small neighbors of one large particle
   std::size_t violations = 0;  ///< large particles with more than their bound (0 if physical)
   std::size_t checked = 0;     ///< large particles checked
 };

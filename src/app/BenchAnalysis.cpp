@@ -6,7 +6,7 @@
 //
 // The packing is built here, not by a packer, so that the figure measures the analysis only:
 // a binary bed (L 2.25 mm, and 30 % of the sites holding S beads of a third of the size) on a
-// jittered FCC lattice in a cylinder about as tall as wide; L neighbours sit within a few
+// jittered FCC lattice in a cylinder about as tall as wide; L neighbors sit within a few
 // micrometres of touching, so most pairs are contacts at the 30 µm gap, as in a real bed.
 #include <chrono>
 #include <cmath>
@@ -110,7 +110,7 @@ int bench_analysis(const BenchOptions& options) {
   row("planar profile", clock);
   clock = Clock{};
   const Contacts contacts = find_contacts(packing, *settings.gap);
-  row("contacts (neighbour grid)", clock);
+  row("contacts (neighbor grid)", clock);
   clock = Clock{};
   const NetworkStats net = compute_network(packing, contacts, std::nullopt, f.sensor_region);
   row("network all (Boost.Graph)", clock);

@@ -9,14 +9,14 @@
 // Bounded time: a jam from φ = 0.3 takes ~2000 collisions per sphere, so the N = 10^5 cases
 // (2·10^8 collisions, minutes of CPU) stop at a reduced pressure of `capped_pressure` and
 // say so in the table ("p cap"): collisions/s is then measured over the fluid-to-glass part
-// of the run, where the neighbourhood renewals are relatively more frequent than at jamming.
+// of the run, where the neighborhood renewals are relatively more frequent than at jamming.
 // An N = 10^3 case stopped at the same pressure is run beside it, and the last line gives
 // the like-for-like ratio of the two (the O(log N) target).
 //
 // Wall and CPU seconds are both shown: the machine is shared, so CPU seconds are the
 // steadier figure; collisions/s is given for both. The last columns say where the time
-// goes: events, neighbourhood renewals and stale (invalidated) queue entries per collision,
-// and the mean neighbour-list length at the end.
+// goes: events, neighborhood renewals and stale (invalidated) queue entries per collision,
+// and the mean neighbor-list length at the end.
 #include <chrono>
 #include <ctime>
 #include <iomanip>
@@ -122,7 +122,7 @@ int bench_ls(const BenchOptions& options) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     const double collisions = figure(run.info, "collisions");
     const double events = figure(run.info, "events");
-    const double renewals = figure(run.info, "neighbourhood_renewals");
+    const double renewals = figure(run.info, "neighborhood_renewals");
     const double stale = figure(run.info, "stale_events");
     const FigureValue* by = run.info.find("stopped_by");
     const std::string stopped =
@@ -140,14 +140,14 @@ int bench_ls(const BenchOptions& options) {
               << figure(run.info, "final_pressure") << std::setw(8) << stop_short << std::fixed
               << std::setprecision(3) << std::setw(8) << events / collisions << std::setw(8)
               << renewals / collisions << std::setw(8) << stale / collisions << std::setprecision(1)
-              << std::setw(7) << figure(run.info, "mean_neighbours") << std::setw(9)
+              << std::setw(7) << figure(run.info, "mean_neighbors") << std::setw(9)
               << 1e6 * figure(run.info, "grid_rebuilds") / collisions << std::defaultfloat << "\n";
     rate_of[c.name] = collisions / cpu;
     out.push_back({{"case", c.name},
                    {"particles", run.packing.size()},
                    {"collisions", collisions},
                    {"events", events},
-                   {"neighbourhood_renewals", renewals},
+                   {"neighborhood_renewals", renewals},
                    {"stale_events", stale},
                    {"grid_rebuilds", figure(run.info, "grid_rebuilds")},
                    {"wall_s", wall},
@@ -159,7 +159,7 @@ int bench_ls(const BenchOptions& options) {
                    {"final_pressure", figure(run.info, "final_pressure")},
                    {"stopped_by", stopped},
                    {"max_pressure", c.scene.ls.max_pressure},
-                   {"mean_neighbours", figure(run.info, "mean_neighbours")}});
+                   {"mean_neighbors", figure(run.info, "mean_neighbors")}});
   }
   std::cout << "targets: >= 2.6e6 collisions/s mono, >= 1.3e6/s binary (one core); N=1e5 within 2x "
                "of N=1e3\n";

@@ -76,7 +76,7 @@ Packing read_start_packing(const std::string& path, const Scene& scene) {
         }
       }
       start.container = Container::box(length, {true, true, true});
-      // LAMMPS wraps atoms back into a periodic box only when it rebuilds its neighbour
+      // LAMMPS wraps atoms back into a periodic box only when it rebuilds its neighbor
       // lists, so a dump may hold atoms a little outside it: they are folded back.
       const Domain cell = Domain::of(start.container);
       for (Vec3& x : start.x) x = cell.wrap(x - frame.lower);

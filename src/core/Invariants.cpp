@@ -64,7 +64,7 @@ void check_packing(const Packing& packing, const std::string& origin) {
 
 namespace {
 
-// A private hashed grid: the overlap checker is the oracle the neighbour builder and every
+// A private hashed grid: the overlap checker is the oracle the neighbor builder and every
 // packer are tested against, so it deliberately shares no code with src/neighbors.
 struct CellKey {
   std::int64_t a, b, c;

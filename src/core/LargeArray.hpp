@@ -3,7 +3,7 @@
 #pragma once
 
 // An allocator for the arrays an event loop or a force loop reads at random: every block
-// starts on a cache line (the ls packer's neighbour rows are read line by line: a row of 16
+// starts on a cache line (the ls packer's neighbor rows are read line by line: a row of 16
 // indices is then one line, not two), and a block of 2 MiB or more starts on a 2 MiB boundary,
 // is a whole number of 2 MiB pages and asks the kernel for transparent huge pages.
 //

@@ -19,7 +19,7 @@ Rng::Rng(std::uint64_t seed) {
 }
 
 Rng Rng::stream(std::uint64_t seed, Stream purpose, std::uint64_t index) {
-  // Three rounds of mixing so that neighbouring (seed, purpose, index) give unrelated states.
+  // Three rounds of mixing so that neighboring (seed, purpose, index) give unrelated states.
   std::uint64_t x = seed;
   std::uint64_t key = splitmix64(x);
   x = key ^ (static_cast<std::uint64_t>(purpose) * 0xd1b54a32d192ed03ULL);

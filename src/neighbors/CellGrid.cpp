@@ -109,7 +109,7 @@ void CellGrid::insert(std::uint32_t id, const Vec3& x, double radius) {
 
 void CellGrid::remove(std::uint32_t id) {
   // The cell is the one recorded at insertion, not recomputed from a position: a position
-  // moved by a period may floor into the neighbouring cell by one rounding.
+  // moved by a period may floor into the neighboring cell by one rounding.
   if (id >= m_next.size()) throw std::logic_error("CellGrid::remove: id was never inserted");
   Level& g = m_levels[m_level_of[id]];
   std::int32_t* link = &g.head[m_cell_of[id]];

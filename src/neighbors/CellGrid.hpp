@@ -16,7 +16,7 @@ namespace beadpack {
 /// so that at a size ratio of 3–10 small spheres are found in small cells and large ones in
 /// large cells: the work per query stays O(1) instead of growing with ratio³ as a single
 /// grid sized for the largest sphere would. Spheres are inserted one at a time (deposition)
-/// or all at once (neighbour lists); `clear` keeps the memory, so rebuilding allocates
+/// or all at once (neighbor lists); `clear` keeps the memory, so rebuilding allocates
 /// nothing once the grid has reached its size.
 class CellGrid {
  public:
@@ -81,7 +81,7 @@ class CellGrid {
         to[ua] = hi;
       }
       // z outermost, x innermost: cells are laid out x-fastest, so the inner loop walks
-      // neighbouring memory.
+      // neighboring memory.
       for (int k = from[2]; k <= to[2]; ++k) {
         const int ck = all[2] ? k : wrap(k, g.n[2], 2);
         for (int j = from[1]; j <= to[1]; ++j) {

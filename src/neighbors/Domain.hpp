@@ -32,7 +32,7 @@ template <class T>
   return d - length * nearest_integer(d * inverse_length);
 }
 
-/// The axis-aligned region the neighbour search covers, with periodic axes. Spheres outside a
+/// The axis-aligned region the neighbor search covers, with periodic axes. Spheres outside a
 /// non-periodic side are kept in the edge cells, so nothing is ever lost, only slower.
 struct Domain {
   Vec3 lower = Vec3::Zero();

@@ -10,7 +10,7 @@
 
 namespace beadpack {
 
-/// Pairs within reach as a CSR list (freud's NeighborList): the neighbours of i are
+/// Pairs within reach as a CSR list (freud's NeighborList): the neighbors of i are
 /// `neighbors[offsets[i] .. offsets[i+1])`, sorted by index.
 struct NeighborList {
   enum class Kind {
@@ -29,7 +29,7 @@ struct NeighborList {
   }
 };
 
-/// The only neighbour builder. Keeps its grid and scratch between builds, so a rebuild of the
+/// The only neighbor builder. Keeps its grid and scratch between builds, so a rebuild of the
 /// same system allocates nothing.
 class NeighborBuilder {
  public:

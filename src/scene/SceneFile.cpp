@@ -395,8 +395,8 @@ AnalysisSettings read_analysis(const toml::table& table, const std::string& orig
   }
   a.gap = t.optional_number("gap");
   if (const toml::table* inset = t.table("sensor_inset")) {
-    a.sensor_inset = read_section<RegionInset>(
-        *inset, "analysis.sensor_inset", origin, nothing_else, fields::sensor_inset);
+    a.sensor_inset = read_section<RegionInset>(*inset, "analysis.sensor_inset", origin,
+                                               nothing_else, fields::sensor_inset);
   }
   read_all(t, a, fields::analysis);
   t.finish();

@@ -16,7 +16,7 @@ namespace beadpack::test::lattices {
 
 enum class Lattice { SimpleCubic, BodyCentred, FaceCentred };
 
-/// The cube edge at which equal spheres of diameter `d` touch their nearest neighbours:
+/// The cube edge at which equal spheres of diameter `d` touch their nearest neighbors:
 /// SC d, BCC 2d/√3, FCC √2 d.
 double touching_edge(Lattice lattice, double d);
 

@@ -70,7 +70,7 @@ struct NormalResultOf {
 using NormalResult = NormalResultOf<double>;
 
 /// The constants of one pair contact that depend only on the two bodies (radii, masses), not
-/// on the overlap: computed once per neighbour-list build, so that a step pays no division
+/// on the overlap: computed once per neighbor-list build, so that a step pays no division
 /// for them (T: one contact's double or a lane vector of several).
 template <class T>
 struct PairConstantsOf {

@@ -4,7 +4,7 @@
 // The dem packer: pours the scene's beads into the vessel in layers and lets them settle
 // under gravity with the soft-sphere DEM of DemSolver (the paper's section 3: Kennedy et al.,
 // spring–dashpot–slider contacts, rolling friction after Zhou et al. 2002,
-// doi:10.1016/S0032-5910(01)00520-4, half-step leap-frog, zoning + neighbour lists).
+// doi:10.1016/S0032-5910(01)00520-4, half-step leap-frog, zoning + neighbor lists).
 #include "packers/dem/Dem.hpp"
 
 #include <algorithm>

@@ -59,7 +59,7 @@ struct SolverConfig {
 /// Figures of the steps since the last `take_step_figures`.
 struct StepFigures {
   double max_speed = 0.0;     ///< largest translational speed seen at any step, m/s
-  std::int64_t rebuilds = 0;  ///< neighbour-list rebuilds
+  std::int64_t rebuilds = 0;  ///< neighbor-list rebuilds
 };
 
 class DemSolver {
@@ -86,7 +86,7 @@ class DemSolver {
   std::pair<double, double> overlap_figures() const;
   /// Number of pairs in contact.
   std::size_t contact_count() const;
-  /// Tests: rebuild the neighbour list before every step (history must carry across).
+  /// Tests: rebuild the neighbor list before every step (history must carry across).
   void set_rebuild_every_step(bool on) { m_rebuild_every_step = on; }
 
  private:

@@ -27,7 +27,7 @@ struct Particles {
   std::size_t size() const { return x.size(); }
 };
 
-/// Tangential springs of the contacts, kept across neighbour-list rebuilds.
+/// Tangential springs of the contacts, kept across neighbor-list rebuilds.
 struct ContactHistory {
   NeighborList list;             ///< half list (j > i) the pair springs are indexed by
   std::vector<Vec3> pair_shear;  ///< one per list entry, m

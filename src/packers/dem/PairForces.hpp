@@ -3,7 +3,7 @@
 #pragma once
 
 // The pair-force pass of a dem step (Cundall & Strack 1979, doi:10.1680/geot.1979.29.1.47):
-// the contact laws over the neighbour list, into the particles' loads. A template on the
+// the contact laws over the neighbor list, into the particles' loads. A template on the
 // normal law, tangential on/off, rolling on/off and a periodic box, so a kernel pays only for
 // the physics its scene turns on. It reads the bodies and writes only the loads, the pair
 // springs and the in-contact flags; the walls and the integrator are other passes

@@ -36,7 +36,7 @@ void check_box_for_deposition(const Scene& scene, double d_max) {
   for (int a = 0; a < 2; ++a) {
     const bool periodic = c.periodic[static_cast<std::size_t>(a)];
     // A periodic side shorter than three diameters would let a sphere touch two images of
-    // one neighbour (a walled side holding one sphere is validate's check).
+    // one neighbor (a walled side holding one sphere is validate's check).
     if (!periodic) continue;
     const double need = 3.0 * d_max;
     if (!(c.size[a] > need)) {
@@ -176,7 +176,7 @@ RunResult run_deposition(const Scene& scene, std::uint64_t seed, Progress& progr
   }
   const double place_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  // CPU seconds too: on a shared machine the wall rate says more about the neighbours.
+  // CPU seconds too: on a shared machine the wall rate says more about the neighbors.
   const double place_cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
 
   std::int64_t unstable = 0;

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
 //
-// The ls packer's hot loop (a prediction scans ~15 neighbours): four 64-byte records are
+// The ls packer's hot loop (a prediction scans ~15 neighbors): four 64-byte records are
 // loaded whole and transposed in registers into the eight fields [x y z t | vx vy vz a], and
 // every case of the root and the final reduction over the lanes is a mask, not a branch (the
 // sign of b is a coin toss in a fluid). Why and what it paid: experiments/ls-notes.md,
@@ -79,7 +79,7 @@ static_assert(sizeof(LsParticle) == 64, "the scan loads a sphere as two 32-byte 
     load_fields(p, f);
     const V4 qx = f[0], qy = f[1], qz = f[2], qt = f[3], qu = f[4], qw = f[5], qe = f[6], qa = f[7];
 
-    // The neighbour at the present, relative to the subject, its minimum image: Domain's
+    // The neighbor at the present, relative to the subject, its minimum image: Domain's
     // formula (nearest_image) on four lanes, so the scan and the scalar event loop see the
     // same images bit for bit (a non-periodic axis has inverse length 0: left alone).
     const V4 dt = now - qt;

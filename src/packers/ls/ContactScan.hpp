@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// The earliest contact of one sphere with the spheres of its neighbour list: the inner loop
+// The earliest contact of one sphere with the spheres of its neighbor list: the inner loop
 // of the Lubachevsky–Stillinger event prediction (Donev, Torquato & Stillinger 2005,
 // J. Comput. Phys. 202:737, doi:10.1016/j.jcp.2004.08.014). Each contact time is geometry's
 // pair_collision_time (the cancellation-free root, Press et al. §5.6) with the same IEEE
@@ -53,7 +53,7 @@ inline constexpr std::uint32_t scan_width = 4;
 /// Scans `row[0..count)` (indices into `particles`, each stored at its own local time).
 /// `row` must be readable up to `count` rounded up to a multiple of scan_width, with every
 /// entry a valid index (the lanes past `count` are loaded and ignored), and `particles`
-/// must be 64-byte records as LsParticle is. Four neighbours at a time: the records are
+/// must be 64-byte records as LsParticle is. Four neighbors at a time: the records are
 /// loaded whole and transposed in registers (no scratch arrays). AVX-512 (eight lanes) was
 /// tried: GCC 12 turns its vector-extension compares into scalar code, 2× slower.
 ScanResult earliest_contact(const LsParticle* particles, const std::uint32_t* row,

@@ -239,7 +239,7 @@ std::uint32_t spread_bits(std::uint32_t v) {
   return v;
 }
 
-/// The spheres in Morton (Z-curve) order of unit cells: neighbours then sit close in memory,
+/// The spheres in Morton (Z-curve) order of unit cells: neighbors then sit close in memory,
 /// which keeps the event loop in cache at 10^5 spheres. order[k] is the sphere stored at k.
 std::vector<std::size_t> spatial_order(const LsState& state) {
   const std::size_t n = state.particles.size();
@@ -286,7 +286,7 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, Sta
   LsState& state = setup.state;
   const std::size_t n = state.particles.size();
   if (setup.periodic_box) {
-    // Minimum images must be unique for every neighbourhood pair up to the densest packing.
+    // Minimum images must be unique for every neighborhood pair up to the densest packing.
     const double amax = std::max_element(state.particles.begin(), state.particles.end(),
                                          [](const auto& p, const auto& q) { return p.a < q.a; })
                             ->a;
@@ -294,7 +294,7 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, Sta
     for (const auto& p : state.particles) solid += std::numbers::pi / 6.0 * p.a * p.a * p.a;
     const double s_max = std::cbrt(state.bounds.volume() / solid);  // φ = 1
     const double reach =
-        4.0 * (1.0 + LsControl{}.neighbourhood_margin) * 0.5 * amax * s_max;  // ≥ 2 (R_i + R_j)
+        4.0 * (1.0 + LsControl{}.neighborhood_margin) * 0.5 * amax * s_max;  // ≥ 2 (R_i + R_j)
     if (state.bounds.length().minCoeff() < reach) {
       throw InputError("ls.boundary = periodic: " + std::to_string(n) +
                        " beads make a box too small for the largest bead; raise composition.count");
@@ -330,10 +330,10 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, Sta
       composed[k] = order[by_cell[k]];
     }
     s.particles.swap(particles);
-    if (!s.neighbourhoods.empty()) {
-      LargeArray<LsNeighbourhood> hoods(s.neighbourhoods.size());
-      for (std::size_t k = 0; k < by_cell.size(); ++k) hoods[k] = s.neighbourhoods[by_cell[k]];
-      s.neighbourhoods.swap(hoods);
+    if (!s.neighborhoods.empty()) {
+      LargeArray<LsNeighborhood> hoods(s.neighborhoods.size());
+      for (std::size_t k = 0; k < by_cell.size(); ++k) hoods[k] = s.neighborhoods[by_cell[k]];
+      s.neighborhoods.swap(hoods);
     }
     order.swap(composed);
   };
@@ -347,7 +347,7 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, Sta
 
   // Events in chunks; progress at most four times per wall second. While the fluid still
   // flows, the spheres are re-sorted along the Z-curve every 0.05 of φ (a new engine from the
-  // plain-data state), so that neighbours stay close in memory as they diffuse.
+  // plain-data state), so that neighbors stay close in memory as they diffuse.
   constexpr std::int64_t chunk = 1 << 16;
   constexpr double resort_step = 0.05;
   double next_sort = engine->packing_fraction() + resort_step;
@@ -417,7 +417,7 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, Sta
   info.set("events", static_cast<std::int64_t>(final_state.events));
   info.set("collisions", static_cast<std::int64_t>(final_state.collisions));
   info.set("wall_collisions", static_cast<std::int64_t>(final_state.wall_collisions));
-  info.set("neighbourhood_renewals", static_cast<std::int64_t>(final_state.exits));
+  info.set("neighborhood_renewals", static_cast<std::int64_t>(final_state.exits));
   info.set("events_per_s", static_cast<double>(final_state.events) / std::max(info.wall_s, 1e-9));
   info.set("collisions_per_s",
            static_cast<double>(final_state.collisions) / std::max(info.wall_s, 1e-9));
@@ -433,7 +433,12 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress, Sta
   info.set("rescales", static_cast<std::int64_t>(final_state.rescales));
   info.set("grid_rebuilds", static_cast<std::int64_t>(final_state.grid_rebuilds));
   info.set("stale_events", static_cast<std::int64_t>(final_state.stale));
-  info.set("mean_neighbours", engine->mean_neighbours());
+  info.set("mean_neighbors", engine->mean_neighbors());
+  // The British spellings of these two keys, as run.json had them before one spelling was
+  // chosen for names and keys (issue 13): kept for release 0.1 so that readers of older keys
+  // go on working; to be dropped in 0.2.
+  info.set("neighbourhood_renewals", static_cast<std::int64_t>(final_state.exits));
+  info.set("mean_neighbours", engine->mean_neighbors());
   return result;
 }
 

@@ -91,15 +91,15 @@ LsEngine::LsEngine(LsState state, const LsControl& control) : m_s(std::move(stat
 
   m_a_min = n > 0 ? m_s.particles[0].a : 1.0;
   for (const auto& p : m_s.particles) m_a_min = std::min(m_a_min, p.a);
-  if (m_s.neighbourhoods.size() != n) {
-    // A fresh start: every sphere at the present, its neighbourhood centred on it.
-    m_s.neighbourhoods.resize(n);
+  if (m_s.neighborhoods.size() != n) {
+    // A fresh start: every sphere at the present, its neighborhood centred on it.
+    m_s.neighborhoods.resize(n);
     const double s_now = m_s.scale_at(m_s.time);
     for (std::uint32_t i = 0; i < n; ++i) {
       advance(i);
       LsParticle& p = m_s.particles[i];
       p.x += m_domain.wrap_shift(p.x);
-      m_s.neighbourhoods[i] = {p.x, neighbourhood_radius(p.a, s_now)};
+      m_s.neighborhoods[i] = {p.x, neighborhood_radius(p.a, s_now)};
     }
   }
   m_slot.assign(n, Slot{{no_partner, 0}, 0, 0, 0, {}, {}});
@@ -121,7 +121,7 @@ LsEngine::LsEngine(LsState state, const LsControl& control) : m_s(std::move(stat
   predict_all();
 }
 
-// Overlapping pairs overlap their neighbourhoods too, so the lists find every one.
+// Overlapping pairs overlap their neighborhoods too, so the lists find every one.
 void LsEngine::check_start() const {
   const double s_now = m_s.scale_at(m_s.time);
   for (std::uint32_t i = 0; i < m_s.particles.size(); ++i) {
@@ -162,25 +162,25 @@ void LsEngine::advance(std::uint32_t i) {
   p.t = m_s.time;
 }
 
-// Neighbour lists ------------------------------------------------------------------------
+// Neighbor lists ------------------------------------------------------------------------
 
 void LsEngine::build_lists() {
   const std::size_t n = m_s.particles.size();
   std::vector<Vec3> centre(n);
   std::vector<double> radius(n);
   for (std::size_t i = 0; i < n; ++i) {
-    centre[i] = m_s.neighbourhoods[i].centre;
-    radius[i] = m_s.neighbourhoods[i].radius;
+    centre[i] = m_s.neighborhoods[i].centre;
+    radius[i] = m_s.neighborhoods[i].radius;
   }
-  // Neighbourhoods overlap when |c_i − c_j| < R_i + R_j: the builder's criterion with skin 0.
+  // Neighborhoods overlap when |c_i − c_j| < R_i + R_j: the builder's criterion with skin 0.
   const NeighborList list =
       build_neighbor_list(m_domain, centre, radius, 0.0, NeighborList::Kind::Full);
   m_slot.resize(n);
   m_pool.clear();
   for (std::uint32_t i = 0; i < n; ++i) {
-    const auto neighbours = list.of(i);
+    const auto neighbors = list.of(i);
     m_slot[i].capacity = 0;  // the pool is empty: no block to reuse
-    set_row(i, neighbours.data(), static_cast<std::uint32_t>(neighbours.size()));
+    set_row(i, neighbors.data(), static_cast<std::uint32_t>(neighbors.size()));
   }
 }
 
@@ -188,23 +188,23 @@ void LsEngine::build_lists() {
 // sphere's block when it is large enough, else a new one at the pool's end). Entries past
 // the count are left as they are: they only ever hold sphere indices (or the zeros they
 // started as), which is all the four-at-a-time scan needs of them.
-void LsEngine::set_row(std::uint32_t i, const std::uint32_t* neighbours, std::uint32_t count) {
+void LsEngine::set_row(std::uint32_t i, const std::uint32_t* neighbors, std::uint32_t count) {
   Slot& s = m_slot[i];
   if (count <= slot_row_capacity) {
     s.capacity = 0;
-    std::copy_n(neighbours, count, s.inline_row);
+    std::copy_n(neighbors, count, s.inline_row);
   } else {
     if (s.capacity < count) {
       s.capacity = block_capacity(count);
       s.offset = static_cast<std::uint32_t>(m_pool.size());
       m_pool.resize(m_pool.size() + s.capacity, 0);
     }
-    std::copy_n(neighbours, count, m_pool.begin() + s.offset);
+    std::copy_n(neighbors, count, m_pool.begin() + s.offset);
   }
   s.count = count;
 }
 
-void LsEngine::add_neighbour(std::uint32_t owner, std::uint32_t j) {
+void LsEngine::add_neighbor(std::uint32_t owner, std::uint32_t j) {
   Slot& s = m_slot[owner];
   const std::uint32_t room = s.capacity == 0 ? slot_row_capacity : s.capacity;
   if (s.count == room) {
@@ -219,12 +219,12 @@ void LsEngine::add_neighbour(std::uint32_t owner, std::uint32_t j) {
   row(s)[s.count++] = j;
 }
 
-void LsEngine::remove_neighbour(std::uint32_t owner, std::uint32_t j) {
+void LsEngine::remove_neighbor(std::uint32_t owner, std::uint32_t j) {
   Slot& s = m_slot[owner];
-  std::uint32_t* neighbours = row(s);
+  std::uint32_t* neighbors = row(s);
   for (std::uint32_t k = 0; k < s.count; ++k) {
-    if (neighbours[k] == j) {
-      neighbours[k] = neighbours[s.count - 1];
+    if (neighbors[k] == j) {
+      neighbors[k] = neighbors[s.count - 1];
       --s.count;
       return;
     }
@@ -250,37 +250,37 @@ void LsEngine::compact_pool() {
 
 void LsEngine::rebuild_grid() {
   const std::size_t n = m_s.particles.size();
-  double r_min = m_s.neighbourhoods[0].radius;
+  double r_min = m_s.neighborhoods[0].radius;
   double r_max = r_min;
-  for (const auto& h : m_s.neighbourhoods) {
+  for (const auto& h : m_s.neighborhoods) {
     r_min = std::min(r_min, h.radius);
     r_max = std::max(r_max, h.radius);
   }
   // Each renewal moves its sphere's entry, so the grid always holds the present
-  // neighbourhoods; only a renewed neighbourhood larger than the grid's largest reaches past
+  // neighborhoods; only a renewed neighborhood larger than the grid's largest reaches past
   // its level, by the slack the queries add. A rebuild once the slack reaches half the
-  // smallest neighbourhood keeps the queries of small spheres cheap.
+  // smallest neighborhood keeps the queries of small spheres cheap.
   m_slack_limit = 0.5 * r_min;
   ++m_s.grid_rebuilds;
-  // Cells sized for the neighbourhoods alone (reach 0), not for the slack: a query with the
+  // Cells sized for the neighborhoods alone (reach 0), not for the slack: a query with the
   // slack as reach then spans a few more cells at the edges, but each cell holds fewer
   // spheres — 1.29× faster at N = 10^5, where each candidate is a cache miss.
   m_grid.emplace(m_domain, r_min, r_max, 0.0);
   for (std::uint32_t i = 0; i < n; ++i) {
-    m_grid->insert(i, m_s.neighbourhoods[i].centre, m_s.neighbourhoods[i].radius);
+    m_grid->insert(i, m_s.neighborhoods[i].centre, m_s.neighborhoods[i].radius);
   }
   m_slack = 0.0;
 }
 
-// The neighbourhood of i is renewed around its present position; the lists of the spheres
+// The neighborhood of i is renewed around its present position; the lists of the spheres
 // that enter or leave it are updated, so the lists stay symmetric.
 void LsEngine::renew(std::uint32_t i) {
   advance(i);
   LsParticle& p = m_s.particles[i];
   p.x += m_domain.wrap_shift(p.x);
-  LsNeighbourhood& hood = m_s.neighbourhoods[i];
+  LsNeighborhood& hood = m_s.neighborhoods[i];
   hood.centre = p.x;
-  hood.radius = neighbourhood_radius(p.a, m_s.scale_at(m_s.time));
+  hood.radius = neighborhood_radius(p.a, m_s.scale_at(m_s.time));
 
   m_slack = std::max(m_slack, hood.radius - m_grid->r_max());
   if (m_slack > m_slack_limit) {
@@ -295,8 +295,8 @@ void LsEngine::renew(std::uint32_t i) {
   m_epoch += 2;
   {
     const Slot& slot = m_slot[i];
-    const std::uint32_t* neighbours = row(slot);
-    for (std::uint32_t k = 0; k < slot.count; ++k) m_mark[neighbours[k]] = old_mark;
+    const std::uint32_t* neighbors = row(slot);
+    for (std::uint32_t k = 0; k < slot.count; ++k) m_mark[neighbors[k]] = old_mark;
   }
   m_scratch.clear();
   const Vec3 c = hood.centre;
@@ -306,37 +306,37 @@ void LsEngine::renew(std::uint32_t i) {
   // mark was a second cache miss per candidate at N = 10^5).
   m_grid->for_each_candidate(c, radius, m_slack, [&](std::uint32_t j) {
     if (j == i) return;
-    const Vec3 d = m_domain.minimum_image(m_s.neighbourhoods[j].centre - c, m_inverse_length);
-    const double reach = radius + m_s.neighbourhoods[j].radius;
+    const Vec3 d = m_domain.minimum_image(m_s.neighborhoods[j].centre - c, m_inverse_length);
+    const double reach = radius + m_s.neighborhoods[j].radius;
     if (d.squaredNorm() >= reach * reach) return;
     m_scratch.push_back(j);
-    if (m_mark[j] != old_mark) add_neighbour(j, i);
+    if (m_mark[j] != old_mark) add_neighbor(j, i);
     m_mark[j] = new_mark;
   });
   {
     const Slot& slot = m_slot[i];
-    const std::uint32_t* neighbours = row(slot);
+    const std::uint32_t* neighbors = row(slot);
     for (std::uint32_t k = 0; k < slot.count; ++k) {
-      const std::uint32_t j = neighbours[k];
-      if (m_mark[j] == old_mark) remove_neighbour(j, i);
+      const std::uint32_t j = neighbors[k];
+      if (m_mark[j] == old_mark) remove_neighbor(j, i);
     }
   }
   set_row(i, m_scratch.data(), static_cast<std::uint32_t>(m_scratch.size()));
 }
 
-double LsEngine::mean_neighbours() const {
+double LsEngine::mean_neighbors() const {
   double total = 0.0;
   for (const Slot& slot : m_slot) total += slot.count;
   return m_slot.empty() ? 0.0 : total / static_cast<double>(m_slot.size());
 }
 
-std::uint32_t LsEngine::max_neighbours() const {
+std::uint32_t LsEngine::max_neighbors() const {
   std::uint32_t longest = 0;
   for (const Slot& slot : m_slot) longest = std::max(longest, slot.count);
   return longest;
 }
 
-bool LsEngine::neighbour_lists_consistent() const {
+bool LsEngine::neighbor_lists_consistent() const {
   const std::size_t n = m_s.particles.size();
   for (std::uint32_t i = 0; i < n; ++i) {
     const Slot& slot = m_slot[i];
@@ -353,8 +353,8 @@ bool LsEngine::neighbour_lists_consistent() const {
     for (std::uint32_t j = 0; j < n; ++j) {
       if (j == i) continue;
       const Vec3 d = m_domain.minimum_image(
-          m_s.neighbourhoods[j].centre - m_s.neighbourhoods[i].centre, m_inverse_length);
-      const double reach = m_s.neighbourhoods[i].radius + m_s.neighbourhoods[j].radius;
+          m_s.neighborhoods[j].centre - m_s.neighborhoods[i].centre, m_inverse_length);
+      const double reach = m_s.neighborhoods[i].radius + m_s.neighborhoods[j].radius;
       if (d.squaredNorm() < reach * reach) expected.push_back(j);
     }
     if (listed != expected) return false;
@@ -364,13 +364,13 @@ bool LsEngine::neighbour_lists_consistent() const {
 
 // Prediction ---------------------------------------------------------------------------
 
-// The earliest event of sphere i: a collision with a neighbour, a wall, or leaving its
-// neighbourhood. Neighbours are not told of their collision with i: a pair's collision is
+// The earliest event of sphere i: a collision with a neighbor, a wall, or leaving its
+// neighborhood. Neighbors are not told of their collision with i: a pair's collision is
 // always caught by whichever of the two changed last (its trajectory, or its list), because
 // that sphere's own prediction includes the pair, and it is re-predicted whenever its event
 // comes up. Telling them (as one might) only turns more of their events stale.
 //
-// Cost: the neighbours' contact times and the earliest of them come from one vectorised
+// Cost: the neighbors' contact times and the earliest of them come from one vectorised
 // scan over their records (earliest_contact, ContactScan.cpp), the first of equal times
 // winning.
 LsEngine::Event LsEngine::predict(std::uint32_t i) const {
@@ -382,7 +382,7 @@ LsEngine::Event LsEngine::predict(std::uint32_t i) const {
   const Vec3 vi = p.v;
   const double ai = p.a;
 
-  const LsNeighbourhood& hood = m_s.neighbourhoods[i];
+  const LsNeighborhood& hood = m_s.neighborhoods[i];
   const double ri = 0.5 * ai * s_now;
   const double hi = 0.5 * ai * gamma;
   const double tau_exit = inner_collision_time(xi - hood.centre, vi, hood.radius - ri, hi);
@@ -391,7 +391,7 @@ LsEngine::Event LsEngine::predict(std::uint32_t i) const {
     const Wall& wall = m_walls[w];
     double tau = no_collision;
     if (wall.cylinder) {
-      // A wall the neighbourhood does not reach cannot be hit before the sphere leaves it.
+      // A wall the neighborhood does not reach cannot be hit before the sphere leaves it.
       if (wall.position - std::hypot(hood.centre.x(), hood.centre.y()) <= hood.radius) {
         tau = cylinder_wall_time(xi, vi, wall.position, ri, hi);
       }
@@ -407,7 +407,7 @@ LsEngine::Event LsEngine::predict(std::uint32_t i) const {
 
   Event best{no_collision, {no_partner, 0}};
   const Slot& slot = m_slot[i];
-  const std::uint32_t* neighbours = row(slot);
+  const std::uint32_t* neighbors = row(slot);
   const ScanSubject subject{xi.x(), xi.y(), xi.z(), vi.x(), vi.y(), vi.z(), ai};
   const ScanFrame frame{now,
                         s_now,
@@ -415,9 +415,9 @@ LsEngine::Event LsEngine::predict(std::uint32_t i) const {
                         {m_length.x(), m_length.y(), m_length.z()},
                         {m_image_inverse.x(), m_image_inverse.y(), m_image_inverse.z()}};
   const ScanResult first =
-      earliest_contact(m_s.particles.data(), neighbours, slot.count, subject, frame, m_scan_isa);
+      earliest_contact(m_s.particles.data(), neighbors, slot.count, subject, frame, m_scan_isa);
   if (first.index < slot.count) {
-    const std::uint32_t j = neighbours[first.index];
+    const std::uint32_t j = neighbors[first.index];
     best = {first.time, {static_cast<std::int32_t>(j), m_collisions[j]}};
   }
 
@@ -433,11 +433,11 @@ LsEngine::Event LsEngine::predict(std::uint32_t i) const {
 // The records the next predictions will read, requested all at once: the scan's loop would
 // reach the later ones only after the earlier ones retire, so their cache misses would come
 // one group after another instead of together.
-void LsEngine::prefetch_neighbours(std::uint32_t i) const {
+void LsEngine::prefetch_neighbors(std::uint32_t i) const {
   const Slot& slot = m_slot[i];
-  const std::uint32_t* neighbours = row(slot);
+  const std::uint32_t* neighbors = row(slot);
   for (std::uint32_t k = 0; k < slot.count; ++k)
-    __builtin_prefetch(m_s.particles.data() + neighbours[k]);
+    __builtin_prefetch(m_s.particles.data() + neighbors[k]);
 }
 
 void LsEngine::predict_all() {
@@ -567,7 +567,7 @@ LsStop LsEngine::run(std::int64_t max_events) {
       if (next < m_slot.size()) {
         prefetch_slot(next);
         __builtin_prefetch(m_s.particles.data() + next);
-        __builtin_prefetch(m_s.neighbourhoods.data() + next);
+        __builtin_prefetch(m_s.neighborhoods.data() + next);
       }
     }
     const Pending e = m_slot[i].event;
@@ -577,20 +577,20 @@ LsStop LsEngine::run(std::int64_t max_events) {
       if (m_collisions[j] != e.partner_count) {
         // j has collided since: the prediction is void (lazy invalidation).
         ++m_s.stale;
-        if (m_prefetch) prefetch_neighbours(i);
+        if (m_prefetch) prefetch_neighbors(i);
         schedule(i);
         continue;
       }
       if (m_prefetch) {
-        // j's slot and neighbourhood were not asked for ahead (i's were, as the runner-up):
-        // requested here, they arrive while i's neighbours are requested and the pair
+        // j's slot and neighborhood were not asked for ahead (i's were, as the runner-up):
+        // requested here, they arrive while i's neighbors are requested and the pair
         // collides, and j's row is read only then.
         prefetch_slot(j);
-        __builtin_prefetch(m_s.neighbourhoods.data() + j);
-        prefetch_neighbours(i);
+        __builtin_prefetch(m_s.neighborhoods.data() + j);
+        prefetch_neighbors(i);
       }
       collide(i, j);
-      if (m_prefetch) prefetch_neighbours(j);
+      if (m_prefetch) prefetch_neighbors(j);
       ++m_s.events;
       ++m_s.collisions;
       schedule(i);
@@ -622,7 +622,7 @@ LsStop LsEngine::run(std::int64_t max_events) {
 // Global operations --------------------------------------------------------------------
 
 void LsEngine::synchronise() {
-  // Every sphere to the present, periodic images folded back (the neighbourhood moves with
+  // Every sphere to the present, periodic images folded back (the neighborhood moves with
   // its sphere), and the time base moved to now, so local times stay small and exact.
   const std::size_t n = m_s.particles.size();
   for (std::uint32_t i = 0; i < n; ++i) {
@@ -630,7 +630,7 @@ void LsEngine::synchronise() {
     LsParticle& p = m_s.particles[i];
     const Vec3 shift = m_domain.wrap_shift(p.x);
     p.x += shift;
-    m_s.neighbourhoods[i].centre += shift;
+    m_s.neighborhoods[i].centre += shift;
     p.t = 0.0;
   }
   m_s.scale = m_s.scale_at(m_s.time);

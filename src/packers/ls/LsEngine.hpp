@@ -5,8 +5,8 @@
 // The event loop of the Lubachevsky–Stillinger compression (Lubachevsky & Stillinger 1990,
 // J. Stat. Phys. 60:561, doi:10.1007/BF01025983), organised as in Donev, Torquato &
 // Stillinger 2005 (J. Comput. Phys. 202:737, doi:10.1016/j.jcp.2004.08.014, and 202:765,
-// doi:10.1016/j.jcp.2004.08.025): one pending event per sphere in a queue, near-neighbour
-// lists from bounding neighbourhoods (a sphere leaving its neighbourhood is an event that
+// doi:10.1016/j.jcp.2004.08.025): one pending event per sphere in a queue, near-neighbor
+// lists from bounding neighborhoods (a sphere leaving its neighborhood is an event that
 // renews its list), delayed position updates. Jamming criteria as in Skoge et al. 2006
 // (Phys. Rev. E 74:041127, doi:10.1103/PhysRevE.74.041127).
 
@@ -29,11 +29,11 @@ namespace beadpack {
 struct LsControl {
   double max_pressure = 1.0e12;       ///< stop when the reduced pressure p = PV/(NkT) exceeds it
   double max_collision_rate = 1.0e6;  ///< stop when collisions per particle per time unit exceed it
-  /// Neighbourhood radius minus sphere radius, over the smallest sphere's radius: larger
+  /// Neighborhood radius minus sphere radius, over the smallest sphere's radius: larger
   /// means fewer renewals and longer lists. 0.55 measured best (experiments/ls-notes.md):
   /// as fast as 0.25 at N = 10^3 (mono and 1:3) and 1.5× faster at N = 10^5, where a
   /// renewal's grid query misses the cache.
-  double neighbourhood_margin = 0.55;
+  double neighborhood_margin = 0.55;
   /// Rescale the velocities to kT = 1 when the kinetic energy has grown by this fraction
   /// (the growth kicks heat the system); ≤ 0: never rescale.
   double rescale_tolerance = 0.05;
@@ -78,21 +78,21 @@ class LsEngine {
   double packing_fraction() const;
   /// Diameter of sphere i now, d̄.
   double diameter(std::size_t i) const { return m_s.particles[i].a * m_s.scale_at(m_s.time); }
-  /// Mean length of the neighbour lists.
-  double mean_neighbours() const;
-  /// Length of the longest neighbour list.
-  std::uint32_t max_neighbours() const;
-  /// Neighbours a sphere's slot holds; a longer list moves to a block of the pool.
+  /// Mean length of the neighbor lists.
+  double mean_neighbors() const;
+  /// Length of the longest neighbor list.
+  std::uint32_t max_neighbors() const;
+  /// Neighbors a sphere's slot holds; a longer list moves to a block of the pool.
   static constexpr std::uint32_t slot_row_capacity = 24;
-  /// Every pair whose neighbourhoods overlap is in both lists, and no other (O(N²), tests).
-  bool neighbour_lists_consistent() const;
+  /// Every pair whose neighborhoods overlap is in both lists, and no other (O(N²), tests).
+  bool neighbor_lists_consistent() const;
 
  private:
   // What a sphere's Slot keeps of its next event; the time is in the queue, so that the
-  // slot's first line also holds the list's count and first neighbours.
+  // slot's first line also holds the list's count and first neighbors.
   // `partner` stays one coded int32 (≥ 0: a sphere; exit_event; a wall code), not a
   // std::optional or a variant: Pending is 8 bytes so that the slot's first cache line also
-  // holds the list's count and first neighbours (Slot below); a variant would take 12–16.
+  // holds the list's count and first neighbors (Slot below); a variant would take 12–16.
   struct Pending {
     std::int32_t partner;         // ≥ 0: sphere; otherwise exit_event or a wall code
     std::uint32_t partner_count;  // the partner's collision count when predicted
@@ -112,9 +112,9 @@ class LsEngine {
   // The margin is absolute (a share of the smallest radius), not proportional to each
   // sphere: rattling gaps near jamming are the same for large and small spheres, and a
   // proportional margin would give the large spheres of a 1:3 mixture — which, at equal
-  // masses, collide most — three times thicker shells of neighbours.
-  double neighbourhood_radius(double a, double s) const {
-    return 0.5 * s * (a + m_c.neighbourhood_margin * m_a_min);
+  // masses, collide most — three times thicker shells of neighbors.
+  double neighborhood_radius(double a, double s) const {
+    return 0.5 * s * (a + m_c.neighborhood_margin * m_a_min);
   }
   void advance(std::uint32_t i);
   Event predict(std::uint32_t i) const;
@@ -124,7 +124,7 @@ class LsEngine {
     m_queue.update(i, e.time);
   }
   void predict_all();
-  void prefetch_neighbours(std::uint32_t i) const;
+  void prefetch_neighbors(std::uint32_t i) const;
   /// Spheres whose records exceed this (a typical L2 cache) are prefetched before each
   /// prediction; below it they are in cache anyway and the prefetches only cost.
   static constexpr std::size_t prefetch_above_bytes = std::size_t{1} << 20;
@@ -134,8 +134,8 @@ class LsEngine {
   void renew(std::uint32_t i);
   void rebuild_grid();
   void build_lists();
-  void add_neighbour(std::uint32_t owner, std::uint32_t j);
-  void remove_neighbour(std::uint32_t owner, std::uint32_t j);
+  void add_neighbor(std::uint32_t owner, std::uint32_t j);
+  void remove_neighbor(std::uint32_t owner, std::uint32_t j);
   void compact_pool();
   void synchronise();
   void rebase();
@@ -147,13 +147,13 @@ class LsEngine {
   LsState m_s;
   LsControl m_c;
   // What the event loop reads of a sphere before its first prediction, in one place: the
-  // pending event and the neighbour list. At 10^5 spheres the chain of cache misses from the
-  // queue's top to the neighbours' records was slot, then list row, then records; with the
+  // pending event and the neighbor list. At 10^5 spheres the chain of cache misses from the
+  // queue's top to the neighbors' records was slot, then list row, then records; with the
   // row in the slot (two adjacent lines, both requested at once) it is slot, then records.
   // A list longer than the slot holds lives in a block of the pool instead.
   struct alignas(64) Slot {
     Pending event;
-    std::uint32_t count;     // neighbours
+    std::uint32_t count;     // neighbors
     std::uint32_t capacity;  // 0: the row is `inline_row`; otherwise the pool block's size
     std::uint32_t offset;    // the pool block, when capacity > 0
     std::uint32_t unused[3];
@@ -164,7 +164,7 @@ class LsEngine {
     return s.capacity == 0 ? s.inline_row : m_pool.data() + s.offset;
   }
   std::uint32_t* row(Slot& s) { return s.capacity == 0 ? s.inline_row : m_pool.data() + s.offset; }
-  void set_row(std::uint32_t i, const std::uint32_t* neighbours, std::uint32_t count);
+  void set_row(std::uint32_t i, const std::uint32_t* neighbors, std::uint32_t count);
   void prefetch_slot(std::uint32_t i) const {
     const char* line = reinterpret_cast<const char*>(m_slot.data() + i);
     __builtin_prefetch(line);
@@ -182,8 +182,8 @@ class LsEngine {
   // start on a cache line (capacities are multiples of 16 indices).
   LargeArray<std::uint32_t> m_pool;
 
-  std::optional<CellGrid> m_grid;  // the present neighbourhoods (each renewal moves its entry)
-  double m_slack = 0.0;            // how far any neighbourhood reaches past its level's
+  std::optional<CellGrid> m_grid;  // the present neighborhoods (each renewal moves its entry)
+  double m_slack = 0.0;            // how far any neighborhood reaches past its level's
   double m_slack_limit = 0.0;      // rebuild beyond this
   LargeArray<std::uint64_t> m_mark;
   std::uint64_t m_epoch = 2;

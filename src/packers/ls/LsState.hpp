@@ -5,7 +5,7 @@
 // The state of a Lubachevsky–Stillinger compression as plain data (Lubachevsky & Stillinger
 // 1990, J. Stat. Phys. 60:561, doi:10.1007/BF01025983): everything the event loop needs to
 // go on exactly, so that a checkpoint is a copy of this struct; the event queue and the
-// neighbour lists are rebuilt from it (LsEngine's constructor).
+// neighbor lists are rebuilt from it (LsEngine's constructor).
 //
 // Internal units: lengths in mean nominal bead diameters d̄, masses in bead masses (every
 // bead has mass 1: the jammed structure does not depend on masses, and equal masses keep
@@ -34,10 +34,10 @@ struct alignas(64) LsParticle {
   double a = 1.0;         ///< diameter factor: the diameter at time t is a·s(t), d̄
 };
 
-/// The region a sphere may not leave before its neighbours are looked up again (Donev et
-/// al.'s bounding neighbourhood): the sphere stays inside this ball, and two spheres can
+/// The region a sphere may not leave before its neighbors are looked up again (Donev et
+/// al.'s bounding neighborhood): the sphere stays inside this ball, and two spheres can
 /// collide only when their balls overlap.
-struct LsNeighbourhood {
+struct LsNeighborhood {
   Vec3 centre = Vec3::Zero();  ///< d̄
   double radius = 0.0;         ///< d̄
 };
@@ -55,7 +55,7 @@ struct LsBounds {
   Vec3 length() const { return upper - lower; }
   /// Volume available to the spheres, d̄³.
   double volume() const;
-  /// The bounds as the neighbour search and the periodic images see them (a cylinder's x
+  /// The bounds as the neighbor search and the periodic images see them (a cylinder's x
   /// and y are walls, never periodic).
   Domain domain() const;
 };
@@ -64,7 +64,7 @@ struct LsBounds {
 struct LsState {
   LsBounds bounds;
   LargeArray<LsParticle> particles;
-  LargeArray<LsNeighbourhood> neighbourhoods;  ///< empty: centred on the spheres at the start
+  LargeArray<LsNeighborhood> neighborhoods;  ///< empty: centred on the spheres at the start
 
   double time = 0.0;            ///< now, measured from the time base
   double elapsed = 0.0;         ///< simulated time before the time base
@@ -73,13 +73,13 @@ struct LsState {
   double kinetic_target = 0.0;  ///< kinetic energy each rescaling restores: (3/2)·N·kT
   Rng rng{0};                   ///< the run's velocity stream, for whatever draws come later
 
-  std::int64_t events = 0;      ///< collisions + wall collisions + neighbourhood exits
+  std::int64_t events = 0;      ///< collisions + wall collisions + neighborhood exits
   std::int64_t collisions = 0;  ///< pair collisions
   std::int64_t wall_collisions = 0;
-  std::int64_t exits = 0;  ///< neighbourhood renewals
+  std::int64_t exits = 0;  ///< neighborhood renewals
   std::int64_t stale = 0;  ///< invalidated events met in the queue (not in `events`)
   std::int64_t rescales = 0;
-  std::int64_t grid_rebuilds = 0;  ///< cell grids of the neighbourhoods built anew
+  std::int64_t grid_rebuilds = 0;  ///< cell grids of the neighborhoods built anew
   double wall_impulse = 0.0;       ///< Σ J over every wall collision so far, √(m kT)
 
   // The pressure window (collision virial, Allen & Tildesley 1987, §2.4):

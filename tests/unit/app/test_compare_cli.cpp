@@ -4,7 +4,7 @@
 // `beadpack compare` and `beadpack sweep` end to end: a tiny periodic box (deposition and
 // ls finish in seconds; dem is skipped because the scene has no [material]) and
 // experiments/scenes/quick.toml. The box holds 500 beads: ls needs a periodic box at least
-// four neighbourhoods of the largest bead wide (Ls.cpp), which 300 no longer give.
+// four neighborhoods of the largest bead wide (Ls.cpp), which 300 no longer give.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <nlohmann/json.hpp>

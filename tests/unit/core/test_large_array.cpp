@@ -17,7 +17,7 @@ bool aligned(const void* p, std::size_t alignment) {
 }  // namespace
 
 TEST_CASE("large arrays start on a cache line, also after growing", "[core]") {
-  // The ls packer relies on this for the pool blocks of its long neighbour lists (16
+  // The ls packer relies on this for the pool blocks of its long neighbor lists (16
   // indices to a line).
   LargeArray<std::uint32_t> v(3, 7u);
   for (int round = 0; round < 12; ++round) {

@@ -121,7 +121,7 @@ TEST_CASE("a growing sphere meets the cylinder wall (2-D root)", "[geometry][col
   }
 }
 
-TEST_CASE("inner collision time in 3-D (a sphere leaving its neighbourhood)",
+TEST_CASE("inner collision time in 3-D (a sphere leaving its neighborhood)",
           "[geometry][collision]") {
   // Sphere at the centre of a ball: leaves when |v| t = rho0 − h t.
   REQUIRE_THAT(inner_collision_time(Vec3::Zero(), Vec3(0.6, 0, 0.8), 2.0, 0.5),

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: MIT
 //
 // The ls event loop on small systems: conservation laws, the rescaling, the hard-sphere
-// equation of state, and the invariants of the neighbour lists.
+// equation of state, and the invariants of the neighbor lists.
 #include <bit>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -166,22 +166,22 @@ TEST_CASE("ls engine: the collision virial gives the Carnahan-Starling pressure 
   }
 }
 
-TEST_CASE("ls engine: neighbour lists stay complete and symmetric through renewals, 1:3 mixture",
+TEST_CASE("ls engine: neighbor lists stay complete and symmetric through renewals, 1:3 mixture",
           "[ls][engine]") {
-  // Every 9th sphere three times larger (so no two large ones are lattice neighbours); fast
+  // Every 9th sphere three times larger (so no two large ones are lattice neighbors); fast
   // growth and a small margin force many renewals (each moves its grid entry) and rebuilds.
   LsState s = lattice_state(8, 0.15, 11, 1.0, 3.0, 9);
   s.growth_rate = 0.05;
   LsControl control;
-  control.neighbourhood_margin = 0.15;
+  control.neighborhood_margin = 0.15;
   LsEngine engine(s, control);
-  REQUIRE(engine.neighbour_lists_consistent());
+  REQUIRE(engine.neighbor_lists_consistent());
   for (int round = 0; round < 5; ++round) {
     engine.run(30000);
-    REQUIRE(engine.neighbour_lists_consistent());
+    REQUIRE(engine.neighbor_lists_consistent());
   }
   REQUIRE(engine.state().exits > 1000);
-  // Renewed neighbourhoods outgrow the grid's largest as the spheres grow: rebuilds happen.
+  // Renewed neighborhoods outgrow the grid's largest as the spheres grow: rebuilds happen.
   REQUIRE(engine.state().grid_rebuilds > 2);
   REQUIRE(engine.packing_fraction() > 0.3);
   REQUIRE(min_gap_rel(engine) > -tol::hard_overlap_rel);
@@ -189,24 +189,24 @@ TEST_CASE("ls engine: neighbour lists stay complete and symmetric through renewa
 
 TEST_CASE("ls engine: lists longer than a slot holds move to the pool and back intact",
           "[ls][engine]") {
-  // A margin of 1 gives about 64 φ neighbours per sphere, so near φ = 0.37 the lists cross
+  // A margin of 1 gives about 64 φ neighbors per sphere, so near φ = 0.37 the lists cross
   // the slot's capacity back and forth: rows move to pool blocks, grow there, come back into
   // the slot when a renewal shortens them, and the holes they leave are compacted at the
-  // rescalings. The lists must stay exactly the overlapping neighbourhoods throughout.
+  // rescalings. The lists must stay exactly the overlapping neighborhoods throughout.
   LsState s = lattice_state(8, 0.37, 17);
   s.growth_rate = 0.002;
   LsControl control;
-  control.neighbourhood_margin = 1.0;
+  control.neighborhood_margin = 1.0;
   LsEngine engine(s, control);
-  REQUIRE(engine.neighbour_lists_consistent());
+  REQUIRE(engine.neighbor_lists_consistent());
   std::uint32_t longest = 0;
   for (int round = 0; round < 8; ++round) {
     engine.run(20000);
-    longest = std::max(longest, engine.max_neighbours());
+    longest = std::max(longest, engine.max_neighbors());
     // Compacts the pool once holes fill two thirds of it: it does here (an off-by-one in
     // the compaction's copy fails this test, checked).
     engine.rescale();
-    REQUIRE(engine.neighbour_lists_consistent());
+    REQUIRE(engine.neighbor_lists_consistent());
   }
   REQUIRE(longest > LsEngine::slot_row_capacity);  // the pool was used, or the test tests nothing
   REQUIRE(engine.state().exits > 1000);
@@ -255,7 +255,7 @@ TEST_CASE("ls engine: spheres growing in a cylinder stay inside and apart", "[ls
     REQUIRE((8.0 - x.z() - r) * rel > -tol::hard_overlap_rel);
   }
   REQUIRE(min_gap_rel(engine) > -tol::hard_overlap_rel);
-  REQUIRE(engine.neighbour_lists_consistent());
+  REQUIRE(engine.neighbor_lists_consistent());
 }
 
 TEST_CASE("ls engine: the contact scan equals a scalar loop over pair_collision_time bit for bit",
@@ -263,10 +263,10 @@ TEST_CASE("ls engine: the contact scan equals a scalar loop over pair_collision_
   // The event loop finds a sphere's earliest contact with earliest_contact (four
   // records at a time, transposed in registers, in each instruction set this CPU has); geometry's
   // pair_collision_time is the tested exact root. The scan must give the same time, bit for bit,
-  // and the same neighbour (the first in the row of equal times) as a scalar loop over that
+  // and the same neighbor (the first in the row of equal times) as a scalar loop over that
   // function with the minimum image done as the engine does it — over rows of every length mod 4,
   // closing, receding, grazing, missing, overlapping pairs, pairs brought back by the growth,
-  // neighbours at older local times, across periodic faces and with a non-periodic axis.
+  // neighbors at older local times, across periodic faces and with a non-periodic axis.
   Rng rng(21);
   const double box[3] = {7.0, 6.5, 8.0};
   const bool periodic[3] = {true, true, false};
@@ -284,7 +284,7 @@ TEST_CASE("ls engine: the contact scan equals a scalar loop over pair_collision_
     const std::uint32_t count = static_cast<std::uint32_t>(rng.below(20));
     std::vector<std::uint32_t> row((count + scan_width - 1) & ~(scan_width - 1));
     for (auto& j : row) j = static_cast<std::uint32_t>(1 + rng.below(particles.size() - 1));
-    if (trial % 5 == 0 && count >= 2) {  // a duplicate neighbour: equal times, the first must win
+    if (trial % 5 == 0 && count >= 2) {  // a duplicate neighbor: equal times, the first must win
       row[count - 1] = row[0];
       ++ties;
     }

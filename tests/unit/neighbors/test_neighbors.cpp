@@ -36,7 +36,7 @@ void random_spheres(Rng& rng, const Domain& d, std::size_t n, double r_small, do
 }
 }  // namespace
 
-TEST_CASE("neighbour lists equal brute force, closed and periodic, size ratio 10", "[neighbors]") {
+TEST_CASE("neighbor lists equal brute force, closed and periodic, size ratio 10", "[neighbors]") {
   for (bool periodic : {false, true}) {
     Domain d;
     d.lower = Vec3(-1, -1, 0);
@@ -117,7 +117,7 @@ TEST_CASE("incremental grid queries find every sphere within reach", "[neighbors
 
 TEST_CASE("grid entries moved by remove and insert are found where they are now, and only there",
           "[neighbors]") {
-  // The ls renewals move one neighbourhood at a time (remove, then insert at its new
+  // The ls renewals move one neighborhood at a time (remove, then insert at its new
   // centre). After many moves — some by whole periods, which floor into a cell by rounding —
   // every query must find each sphere at its present position and never a removed one.
   Domain d;

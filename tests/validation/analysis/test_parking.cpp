@@ -49,8 +49,8 @@ TEST_CASE("random parking number at size ratio 3 is about 34 (paper: 35)",
   REQUIRE(equal.mean < 12.0);
 }
 
-TEST_CASE("per-particle small-neighbour counts are checked against the bound", "[analysis]") {
-  SECTION("a crystal: 8 small neighbours, no violation") {
+TEST_CASE("per-particle small-neighbor counts are checked against the bound", "[analysis]") {
+  SECTION("a crystal: 8 small neighbors, no violation") {
     const Packing p = test::lattices::periodic_sc_with_centres({4, 4, 4}, 2e-3);
     const Parking k = compute_parking(p, find_contacts(p, 0.0), 2, 1);
     REQUIRE_THAT(k.size_ratio,

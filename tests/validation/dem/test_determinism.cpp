@@ -1,7 +1,7 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
 //
-// Bit-identical trajectories: whatever the neighbour-list rebuild schedule (the tangential
+// Bit-identical trajectories: whatever the neighbor-list rebuild schedule (the tangential
 // springs are handed over across rebuilds), whatever the thread count, and across reruns of
 // one seed.
 #include <omp.h>
@@ -73,7 +73,7 @@ std::size_t loaded_springs(const DemSolver& s) {
 
 }  // namespace
 
-TEST_CASE("tangential history survives neighbour-list rebuilds", "[dem][validation]") {
+TEST_CASE("tangential history survives neighbor-list rebuilds", "[dem][validation]") {
   DemSolver lazy = pile(false, false, false);
   DemSolver eager = pile(false, true, false);
   lazy.advance(40000);

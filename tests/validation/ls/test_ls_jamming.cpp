@@ -75,6 +75,10 @@ TEST_CASE("ls: monodisperse periodic N = 1000 jams at phi in [0.630, 0.650] at t
   // above any fluid's (Carnahan–Starling gives 34 at φ = 0.55).
   REQUIRE(figure(run.info, "final_pressure") > 1e3);
   REQUIRE(figure(run.info, "collisions") > 0);
+  // The old (British) key spellings stay for one release as aliases of the new ones.
+  REQUIRE(figure(run.info, "neighborhood_renewals") > 0);
+  REQUIRE(figure(run.info, "neighbourhood_renewals") == figure(run.info, "neighborhood_renewals"));
+  REQUIRE(figure(run.info, "mean_neighbours") == figure(run.info, "mean_neighbors"));
   // The box was sized for φ = 0.3 at the nominal 2 mm: the beads grew by (φ_J/0.3)^(1/3).
   REQUIRE_THAT(figure(run.info, "final_mean_diameter"),
                Catch::Matchers::WithinRel(2.0e-3 * std::cbrt(run.info.packing_fraction / 0.3),
