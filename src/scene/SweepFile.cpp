@@ -21,8 +21,31 @@ std::string line_of(const toml::node& node) {
   return src.begin ? " (line " + std::to_string(src.begin.line) + ")" : std::string();
 }
 
+// The value's own text in the sweep file, when it stands on one line of plain ASCII (toml++'s
+// columns count code points): what the user wrote reads back exactly and reads best in
+// sweep.json ("material.friction=0.1", where the linked toml++ would write
+// 0.10000000000000001). Empty otherwise.
+std::string source_text(const toml::node& node, std::string_view text) {
+  const auto& src = node.source();
+  if (!src.begin || !src.end || src.begin.line != src.end.line ||
+      src.end.column <= src.begin.column)
+    return {};
+  std::size_t line_start = 0;
+  for (toml::source_index line = 1; line < src.begin.line; ++line) {
+    line_start = text.find('\n', line_start);
+    if (line_start == std::string_view::npos) return {};
+    ++line_start;
+  }
+  const std::string_view line = text.substr(line_start, text.find('\n', line_start) - line_start);
+  for (char c : line) {
+    if (static_cast<unsigned char>(c) >= 0x80) return {};
+  }
+  if (src.end.column - 1 > line.size()) return {};
+  return std::string(line.substr(src.begin.column - 1, src.end.column - src.begin.column));
+}
+
 // A TOML value as inline TOML text, the form `--set key=value` reads back.
-std::string to_toml(const toml::node& node, const std::string& where) {
+std::string to_toml(const toml::node& node, std::string_view text, const std::string& where) {
   try {
     json_of(node);  // throws on a date anywhere inside
   } catch (const std::logic_error&) {
@@ -30,7 +53,8 @@ std::string to_toml(const toml::node& node, const std::string& where) {
                      ": a value must be a number, string, boolean, array or inline "
                      "table (dates are not scene values)");
   }
-  return toml_text(node);
+  std::string written = source_text(node, text);
+  return written.empty() ? toml_text(node) : written;
 }
 
 // The sweep.csv cells of one value of `key`.
@@ -218,12 +242,12 @@ Sweep parse_sweep(std::string_view text, const std::string& origin,
                              std::to_string(p.keys.size()) + " values, one per key");
           }
           for (std::size_t k = 0; k < p.keys.size(); ++k) {
-            value.toml.push_back(to_toml(*tuple->get(k), vwhere));
+            value.toml.push_back(to_toml(*tuple->get(k), text, vwhere));
             const auto cells = cells_of(p.keys[k], *tuple->get(k));
             value.cells.insert(value.cells.end(), cells.begin(), cells.end());
           }
         } else {
-          value.toml.push_back(to_toml(v, vwhere));
+          value.toml.push_back(to_toml(v, text, vwhere));
           value.cells = cells_of(p.keys[0], v);
         }
         p.values.push_back(std::move(value));

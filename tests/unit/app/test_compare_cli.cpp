@@ -189,9 +189,8 @@ values = [{ L = 0.9, S = 0.1 }, { L = 0.6, S = 0.4 }]
   REQUIRE(j["points"].size() == 2);
   // Each point's scene is the override applied: the S fraction of point 1 is 0.4.
   CHECK(j["points"][1]["overrides"][0] == "composition.count=500");
-  // Written by toml++: exact, in 17 digits (scene/TomlConvert.hpp); the CSV cells are shortest.
-  CHECK(j["points"][1]["overrides"][1] ==
-        "composition.volume_fractions={ L = 0.59999999999999998, S = 0.40000000000000002 }");
+  // The value's text as the sweep file writes it (scene/SweepFile.cpp, source_text).
+  CHECK(j["points"][1]["overrides"][1] == "composition.volume_fractions={ L = 0.6, S = 0.4 }");
   CHECK(j["points"][1]["scene"]["composition"]["count"] == 500);
   // The point's mean is the mean over its run folders.
   double sum = 0.0;

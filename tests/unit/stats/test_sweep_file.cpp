@@ -35,17 +35,15 @@ values = [0.1, 0.5, 1]
   CHECK(s.seed == 7);
   const auto points = s.points();
   REQUIRE(points.size() == 6);
-  // The values as toml++ writes them: exact, in 17 significant digits where the shortest
-  // form is shorter (the linked toml++ prints no shorter; scene/TomlConvert.hpp).
+  // The values as the file writes them (a value on one line is its own text), which
+  // `--set` reads back exactly.
   CHECK(points[0].overrides ==
-        std::vector<std::string>{
-            "composition.count=300",
-            "composition.volume_fractions={ L = 0.90000000000000002, S = 0.10000000000000001 }",
-            "material.friction=0.10000000000000001"});
+        std::vector<std::string>{"composition.count=300",
+                                 "composition.volume_fractions={ L = 0.9, S = 0.1 }",
+                                 "material.friction=0.1"});
   CHECK(points[1].overrides.back() == "material.friction=0.5");
   CHECK(points[2].overrides.back() == "material.friction=1");  // integers stay integers
-  CHECK(points[3].overrides[1] ==
-        "composition.volume_fractions={ L = 0.69999999999999996, S = 0.29999999999999999 }");
+  CHECK(points[3].overrides[1] == "composition.volume_fractions={ L = 0.7, S = 0.3 }");
   CHECK(points[5].index == 5);
   // CSV cells: one per table entry, named key.entry, numbers in shortest round-trip form.
   REQUIRE(points[4].cells.size() == 3);
@@ -136,4 +134,26 @@ TEST_CASE("sweep file: mistakes name the key", "[stats][sweep]") {
       "varied twice");
   fails_with("scene = \"s\"\nmethods = [\"dem\"\n", "bad.toml (line");
   CHECK_THROWS_AS(load_sweep("/nonexistent/sweep.toml"), InputError);
+}
+
+TEST_CASE("sweep file: a value over several lines or with non-ASCII text is written by toml++",
+          "[stats][sweep]") {
+  // Such a value's columns cannot be cut from one line, so the override is toml++'s text of
+  // it: still exact (17 digits), and read back by --set to the same numbers.
+  const std::string text = R"(scene = "s.toml"
+methods = ["deposition"]
+seeds = 1
+[[parameter]]
+key = "container.size"
+values = [[0.1,
+           0.1, 0.2]]
+[[parameter]]
+key = "name"
+values = ["é"]
+)";
+  const auto points = parse_sweep(text, "multi.toml", ".").points();
+  REQUIRE(points.size() == 1);
+  CHECK(points[0].overrides[0] ==
+        "container.size=[ 0.10000000000000001, 0.10000000000000001, 0.20000000000000001 ]");
+  CHECK(points[0].overrides[1] == "name=\"é\"");
 }
