@@ -13,11 +13,11 @@ using Action = std::function<int()>;
 
 /// Each subcommand lives in its own file and adds itself to the command line here; the
 /// chosen one stores its action in `chosen`.
-void add_run_command(CLI::App& app, Action& chosen);
-void add_analyze_command(CLI::App& app, Action& chosen);
-void add_compare_command(CLI::App& app, Action& chosen);
-void add_sweep_command(CLI::App& app, Action& chosen);
-void add_regress_command(CLI::App& app, Action& chosen);
-void add_bench_command(CLI::App& app, Action& chosen);
+void add_run_command(CLI::App& cli, Action& chosen);
+void add_analyze_command(CLI::App& cli, Action& chosen);
+void add_compare_command(CLI::App& cli, Action& chosen);
+void add_sweep_command(CLI::App& cli, Action& chosen);
+void add_regress_command(CLI::App& cli, Action& chosen);
+void add_bench_command(CLI::App& cli, Action& chosen);
 
 }  // namespace beadpack::app

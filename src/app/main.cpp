@@ -9,7 +9,9 @@
 #include "core/Errors.hpp"
 #include "core/Version.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   using namespace beadpack;
   CLI::App cli{
       "beadpack: packs spheres three ways (dem, deposition, ls) on one scene and "
@@ -55,4 +57,18 @@ int main(int argc, char** argv) {
     std::cerr << "beadpack: internal error: " << e.what() << "\n";
     return 1;
   }
+}
+
+}  // namespace
+
+// Building the command line can fail too (out of memory): no exception leaves main.
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "beadpack: internal error: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "beadpack: internal error\n";
+  }
+  return 1;
 }

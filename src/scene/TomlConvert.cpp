@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <variant>
 
@@ -31,7 +32,8 @@ TomlValue toml_value(const nlohmann::json& v, const std::string& origin) {
     case Type::array: {
       toml::array array;
       for (const auto& element : v)
-        std::visit([&](auto&& x) { array.push_back(std::move(x)); }, toml_value(element, origin));
+        std::visit([&](auto&& x) { array.push_back(std::forward<decltype(x)>(x)); },
+                   toml_value(element, origin));
       return array;
     }
     case Type::string:
@@ -83,8 +85,11 @@ toml::table table_of(const nlohmann::json& object, const std::string& origin) {
   if (!object.is_object())
     throw InputError(origin + ": expected an object, found " + object.dump());
   toml::table table;
-  for (const auto& [key, value] : object.items())
-    std::visit([&](auto&& x) { table.insert(key, std::move(x)); }, toml_value(value, origin));
+  for (const auto& item : object.items()) {
+    const std::string& key = item.key();
+    std::visit([&](auto&& x) { table.insert(key, std::forward<decltype(x)>(x)); },
+               toml_value(item.value(), origin));
+  }
   return table;
 }
 

@@ -77,7 +77,7 @@ std::size_t LayerInserter::insert_layer(DemSolver& solver, InsertionState& state
     const std::optional<Vec3> found =
         random_clear_centre(region, radius, max_failures, pos, m_grid, m_x, m_r);
     if (!found) break;  // the slab is full for this bead: it waits for the next layer
-    const Vec3 x = *found;
+    const Vec3& x = *found;
     const double s = d.insert_speed_spread;
     const Vec3 v(vel.uniform(-s, s), vel.uniform(-s, s), -d.insert_speed + vel.uniform(-s, s));
     solver.add(x, v, radius, m_scene.species[species].density, species);
