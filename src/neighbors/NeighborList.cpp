@@ -23,6 +23,7 @@ void NeighborBuilder::build(std::span<const Vec3> x, std::span<const double> r,
   m_pair_i.clear();
   m_pair_j.clear();
   const Domain& domain = m_grid.domain();
+  const Vec3 inverse_length = domain.length().cwiseInverse();  // once, not per candidate
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t level_i = m_grid.level_of(r[i]);
     const Vec3 xi = x[i];
@@ -34,7 +35,7 @@ void NeighborBuilder::build(std::span<const Vec3> x, std::span<const double> r,
           // Same level: both would find the pair, keep it from the lower index only.
           if (m_grid.level_of(r[j]) == level_i && j < i) return;
           const double reach = ri + r[j] + m_skin;
-          if (domain.minimum_image(x[j] - xi).squaredNorm() < reach * reach) {
+          if (domain.minimum_image(x[j] - xi, inverse_length).squaredNorm() < reach * reach) {
             m_pair_i.push_back(static_cast<std::uint32_t>(i));
             m_pair_j.push_back(j);
           }

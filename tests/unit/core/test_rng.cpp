@@ -75,6 +75,6 @@ TEST_CASE("truncated normal diameters stay in [min, max] with the analytic mean 
   // Relative sd of d³ is ≈ 3·0.11/2.25 ≈ 0.15, so the mean of 1e5 has 5e-4 relative error.
   REQUIRE_THAT(mean_volume, Catch::Matchers::WithinRel(d.mean_volume(), 3e-3));
   const auto u = SizeDistribution::uniform(1.0, 2.0);
-  // <d³> of U(1,2) = (2⁴ − 1⁴)/4 = 3.75
-  REQUIRE_THAT(u.mean_volume(), Catch::Matchers::WithinRel(M_PI / 6.0 * 3.75, tol::round_off));
+  // <d³> of U(1,2) = (2⁴ − 1⁴)/4 = 3.75; a few operations: ~10 ulp
+  REQUIRE_THAT(u.mean_volume(), Catch::Matchers::WithinRel(M_PI / 6.0 * 3.75, 10 * tol::few_ulp));
 }

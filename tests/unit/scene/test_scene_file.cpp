@@ -70,9 +70,9 @@ TEST_CASE("a valid scene is read with its values and the defaults", "[scene]") {
   REQUIRE(s.material->poisson_ratio == 0.3);  // default
   REQUIRE(s.dem.dt_factor == 0.02);           // default
   // r_c = 2σ|cos θ|/P = 2·0.87·|cos 140°|/0.9e5 = 14.81 µm (the paper's "≈ 15 µm").
-  REQUIRE_THAT(
-      s.analysis.capillary_radius(),
-      WithinRel(2 * 0.87 * std::abs(std::cos(140.0 * M_PI / 180.0)) / 0.9e5, tol::round_off));
+  REQUIRE_THAT(s.analysis.capillary_radius(),
+               WithinRel(2 * 0.87 * std::abs(std::cos(140.0 * M_PI / 180.0)) / 0.9e5,
+                         10 * tol::few_ulp));  // a few operations: ~10 ulp
   REQUIRE_THAT(s.analysis.capillary_radius(), WithinRel(14.81e-6, tol::printed_digits(4)));
   REQUIRE_THAT(s.analysis.contact_gap(), WithinRel(29.62e-6, tol::printed_digits(4)));
 }
