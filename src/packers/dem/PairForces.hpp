@@ -43,9 +43,6 @@ struct PairForces {
   const PairConstants* constants;
   Vec3* shear;
   std::uint8_t* touching;
-  // 1/length per axis, once per step rather than three divisions per list entry (the writes
-  // through `touching` keep the compiler from hoisting them out of the entry loop).
-  Vec3 inverse_length = domain.length().cwiseInverse();
 
   // Writes the entries of [begin, end) whose spheres overlap to `buf`, in list order, and
   // returns how many. An entry whose contact has just ended loses its spring.
@@ -56,7 +53,7 @@ struct PairForces {
     for (std::uint32_t p = begin; p < end; ++p) {
       const std::uint32_t j = nb[p];
       Vec3 d = x[j] - xi;
-      if constexpr (Periodic) d = domain.minimum_image(d, inverse_length);
+      if constexpr (Periodic) d = domain.minimum_image(d);
       const double rsum = ri + r[j];
       const double dist2 = d.squaredNorm();
       const std::uint8_t now = dist2 < rsum * rsum ? 1 : 0;
