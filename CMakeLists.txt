@@ -53,6 +53,26 @@ add_custom_target(beadpack_revision ALL
 if(BEADPACK_FUZZ)
   include(fuzz/Instrument.cmake)  # before src/: every library is instrumented
 endif()
+# MPI (app/Mpi.hpp): `mpirun -n K beadpack sweep|compare` spreads the runs over ranks.
+# AUTO (the default) builds it where an MPI library is found, as ./scripts/setup installs
+# OpenMPI, so the suite's MPI test runs; ON requires it, OFF leaves it out. A binary built
+# with it starts MPI only when a launcher started it (app/Mpi.cpp), so serial runs pay nothing.
+set(BEADPACK_MPI AUTO CACHE STRING "MPI for sweep and compare: AUTO (where found), ON or OFF")
+set_property(CACHE BEADPACK_MPI PROPERTY STRINGS AUTO ON OFF)
+if(BEADPACK_MPI STREQUAL "AUTO")
+  find_package(MPI QUIET COMPONENTS CXX)
+  set(BEADPACK_MPI_ENABLED ${MPI_CXX_FOUND})
+elseif(BEADPACK_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  set(BEADPACK_MPI_ENABLED ON)
+else()
+  set(BEADPACK_MPI_ENABLED OFF)
+endif()
+if(BEADPACK_MPI_ENABLED)
+  message(STATUS "beadpack: MPI on (${MPIEXEC_EXECUTABLE})")
+else()
+  message(STATUS "beadpack: MPI off (BEADPACK_MPI=${BEADPACK_MPI}; Debian: libopenmpi-dev openmpi-bin)")
+endif()
 add_subdirectory(src)
 if(BEADPACK_FUZZ)
   add_subdirectory(fuzz)

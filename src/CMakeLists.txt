@@ -99,11 +99,8 @@ target_link_libraries(beadpack PRIVATE beadpack_core beadpack_scene beadpack_nei
   beadpack_analysis beadpack_stats beadpack_io CLI11::CLI11 nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
   Threads::Threads beadpack_warnings)
 set_target_properties(beadpack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-# -DBEADPACK_MPI=ON: `mpirun -n K beadpack sweep` spreads the runs over the ranks (app/Mpi.hpp;
-# OpenMPI from Debian: libopenmpi-dev openmpi-bin). Off by default: one machine needs none.
-option(BEADPACK_MPI "mpirun spreads a sweep's runs over ranks (needs an MPI library)" OFF)
-if(BEADPACK_MPI)
-  find_package(MPI REQUIRED COMPONENTS CXX)
+# MPI (top-level CMakeLists.txt: BEADPACK_MPI = AUTO, ON or OFF; OpenMPI from Debian).
+if(BEADPACK_MPI_ENABLED)
   target_link_libraries(beadpack PRIVATE MPI::MPI_CXX)
 endif()
-target_compile_definitions(beadpack PRIVATE BEADPACK_MPI=$<BOOL:${BEADPACK_MPI}>)
+target_compile_definitions(beadpack PRIVATE BEADPACK_MPI=$<BOOL:${BEADPACK_MPI_ENABLED}>)

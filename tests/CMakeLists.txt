@@ -21,10 +21,15 @@ target_link_libraries(beadpack_test_support PUBLIC Catch2::Catch2 beadpack_core
   PRIVATE beadpack_warnings)
 target_compile_definitions(beadpack_test_support PUBLIC
   BEADPACK_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BEADPACK_BINARY="${CMAKE_BINARY_DIR}/beadpack")
-if(BEADPACK_MPI)
+if(BEADPACK_MPI_ENABLED)
   # The MPI build's test (tests/unit/app/test_mpi_cli.cpp) starts the binary under mpiexec.
   target_compile_definitions(beadpack_test_support PUBLIC BEADPACK_MPI=1
     BEADPACK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+else()
+  # The MPI test is then not built: CTest lists it as skipped, with the reason.
+  add_test(NAME "unit/app: mpiexec -n 2 (skipped: no MPI build)"
+    COMMAND sh -c "echo 'no MPI library was found (Debian: libopenmpi-dev openmpi-bin; ./scripts/setup installs them)'; exit 77")
+  set_tests_properties("unit/app: mpiexec -n 2 (skipped: no MPI build)" PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 # What each area's tests link (beyond core and the test support).

@@ -4,6 +4,8 @@
 
 #if BEADPACK_MPI
 #include <mpi.h>
+
+#include <cstdlib>
 #endif
 
 namespace beadpack::app {
@@ -13,9 +15,21 @@ namespace beadpack::app {
 namespace {
 bool started = false;
 MpiWorld world;  // read once in mpi_start: the split below is collective
+
+// What the common launchers put in each rank's environment: OpenMPI's mpirun, MPICH's Hydra,
+// and PMI/PMIx (Slurm's srun --mpi=pmi2|pmix). Without any of them the process is a serial
+// run: MPI_Init would make it a singleton, which costs OpenMPI 4 about 0.7 s per command
+// (measured on `beadpack --version`) and gives the answer a serial run has anyway.
+bool started_by_launcher() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS"})
+    if (std::getenv(name) != nullptr) return true;
+  return false;
+}
+
 }  // namespace
 
 void mpi_start(int& argc, char**& argv) {
+  if (!started_by_launcher()) return;
   int provided = 0;
   // Runs use OpenMP and std::thread inside a rank; only the main thread calls MPI.
   MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
