@@ -98,8 +98,8 @@ unsigned batch_threads(std::size_t jobs, unsigned limit) {
   return std::max(1u, n);
 }
 
-std::vector<BatchOutcome> run_batch(const std::vector<BatchJob>& jobs, unsigned threads,
-                                    bool quiet) {
+std::vector<BatchOutcome> run_batch(const std::vector<BatchJob>& jobs, unsigned threads, bool quiet,
+                                    unsigned cores_given) {
   std::vector<BatchOutcome> outcomes(jobs.size());
   std::size_t groups = 0;
   for (const auto& job : jobs) groups = std::max(groups, job.group + 1);
@@ -110,13 +110,14 @@ std::vector<BatchOutcome> run_batch(const std::vector<BatchJob>& jobs, unsigned 
   std::size_t finished = 0;
   std::mutex mutex;  // guards skip_message, finished, error and stderr
   std::exception_ptr error;
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned cores =
+      cores_given > 0 ? cores_given : std::max(1u, std::thread::hardware_concurrency());
   const int omp_threads = static_cast<int>(std::max(1u, cores / std::max(1u, threads)));
 
   const auto worker = [&] {
     // Each std::thread has its own OpenMP ICVs: shrink this thread's teams so that the
     // workers together use the cores once.
-    if (threads > 1) omp_set_num_threads(omp_threads);
+    if (threads > 1 || cores_given > 0) omp_set_num_threads(omp_threads);
     for (;;) {
       const std::size_t i = next.fetch_add(1);
       if (i >= jobs.size()) return;

@@ -70,9 +70,10 @@ unsigned batch_threads(std::size_t jobs, unsigned limit);
 /// group as skipped: its later jobs are not started. A RunError fails that job only. With
 /// several threads each run's OpenMP team is shrunk so that the machine is not
 /// oversubscribed. Unless `quiet`, one line per finished run goes to stderr. A job with
-/// `resume` whose run finished_run finds is not run again.
-std::vector<BatchOutcome> run_batch(const std::vector<BatchJob>& jobs, unsigned threads,
-                                    bool quiet);
+/// `resume` whose run finished_run finds is not run again. `cores` (0: the machine's) is what
+/// the runs may use together: an MPI rank's share when ranks share a machine.
+std::vector<BatchOutcome> run_batch(const std::vector<BatchJob>& jobs, unsigned threads, bool quiet,
+                                    unsigned cores = 0);
 
 /// compare's and sweep's --out, made ready before the first run: a folder that already holds
 /// anything is refused (its stale run folders would be counted by regress later), unless

@@ -6,15 +6,21 @@
 // seeds for every method) into DIR/<method>/seed-<k>/, then writes DIR/compare.json and
 // DIR/compare.md: per metric, mean ± sd per method and each method's difference from dem
 // (or the first method when dem is absent) with Welch and KS p-values; wall time per method.
+#include <algorithm>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "app/Batch.hpp"
 #include "app/Commands.hpp"
+#include "app/ExitCodes.hpp"
+#include "app/Mpi.hpp"
 #include "core/Errors.hpp"
 #include "core/Version.hpp"
 #include "io/AtomicFile.hpp"
@@ -54,6 +60,79 @@ std::vector<Method> parse_methods(const std::string& list) {
   return methods;
 }
 
+// The record a rank leaves of its runs that did not finish (a finished run's folder says the
+// rest): rank 0 reads every rank's once all are done.
+std::filesystem::path rank_record(const std::filesystem::path& out, const MpiWorld& world) {
+  return out / (".compare-rank-" + std::to_string(world.rank + 1) + "-of-" +
+                std::to_string(world.size) + ".json");
+}
+
+// Under mpirun rank r runs the jobs j with j mod K = r, each rank on its share of the
+// machine's cores, and rank 0 gathers what became of every job; every run is a pure function
+// of its scene, method, seed and build, so the outcomes are a serial run's. Other ranks get
+// nothing back.
+std::optional<std::vector<BatchOutcome>> run_on_ranks(const std::vector<BatchJob>& jobs,
+                                                      const CompareArgs& args,
+                                                      const std::filesystem::path& out) {
+  const MpiWorld world = mpi_world();
+  std::vector<std::size_t> mine;
+  for (std::size_t j = static_cast<std::size_t>(world.rank); j < jobs.size();
+       j += static_cast<std::size_t>(world.size))
+    mine.push_back(j);
+  std::vector<BatchJob> slice;
+  for (const std::size_t j : mine) slice.push_back(jobs[j]);
+  const unsigned cores =
+      std::max(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(world.local_size));
+  const unsigned threads = batch_threads(slice.size(), args.threads > 0 ? args.threads : cores);
+  if (!args.quiet && world.rank == 0) {
+    std::cerr << "compare " << args.scene << ": " << jobs.size() << " run(s) over " << world.size
+              << " MPI ranks, " << threads << " at once on each\n";
+  }
+  const std::vector<BatchOutcome> done =
+      run_batch(slice, threads, args.quiet || world.rank > 0, cores);
+  nlohmann::json record = nlohmann::json::array();
+  for (std::size_t k = 0; k < mine.size(); ++k) {
+    if (done[k].status == BatchOutcome::Status::Done) continue;
+    record.push_back(
+        {{"job", mine[k]},
+         {"status", done[k].status == BatchOutcome::Status::Failed ? "failed" : "skipped"},
+         {"message", done[k].message}});
+  }
+  write_file_atomic(rank_record(out, world), record.dump() + "\n");
+  mpi_barrier();  // every rank's runs and record are on disk
+  if (world.rank != 0) return std::nullopt;
+
+  std::vector<BatchOutcome> outcomes(jobs.size());
+  std::vector<bool> known(jobs.size(), false);
+  for (int r = 0; r < world.size; ++r) {
+    const auto file = rank_record(out, {r, world.size, world.local_size});
+    std::ifstream in(file);
+    for (const auto& entry : nlohmann::json::parse(in)) {
+      const auto j = entry["job"].get<std::size_t>();
+      outcomes[j].status = entry["status"] == "failed" ? BatchOutcome::Status::Failed
+                                                       : BatchOutcome::Status::Skipped;
+      outcomes[j].message = entry["message"].get<std::string>();
+      known[j] = true;
+    }
+    in.close();
+    std::filesystem::remove(file);
+  }
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    if (known[j]) continue;
+    auto finished = finished_run(jobs[j]);
+    if (!finished)
+      throw RunError(jobs[j].dir.string() + ": its rank reported the run done, but its folder " +
+                     "holds no finished run of this build (is --out on a file system every " +
+                     "rank sees?)");
+    outcomes[j] = std::move(*finished);
+  }
+  return outcomes;
+}
+
+int summarize(const CompareArgs& args, const Scene& scene, const std::vector<Method>& methods,
+              const std::vector<std::uint64_t>& seeds, const std::vector<BatchJob>& jobs,
+              const std::vector<BatchOutcome>& outcomes, bool existed);
+
 int compare_command(const CompareArgs& args) {
   const Scene scene = load_scene(args.scene, args.overrides);
   const std::vector<Method> methods = parse_methods(args.methods);
@@ -65,7 +144,21 @@ int compare_command(const CompareArgs& args) {
       if (name == method_text) return true;
     return false;
   };
-  const bool existed = prepare_batch_folder(out, args.overwrite, earlier, "compare");
+  const MpiWorld world = mpi_world();
+  bool existed = false;
+  if (world.size == 1) {
+    existed = prepare_batch_folder(out, args.overwrite, earlier, "compare");
+  } else {
+    // Rank 0 makes the folder ready; its refusal is every rank's exit code.
+    int code = 0;
+    if (world.rank == 0) {
+      code = exit_code_of([&] {
+        existed = prepare_batch_folder(out, args.overwrite, earlier, "compare");
+        return 0;
+      });
+    }
+    if (const int worst = mpi_max(code); worst != 0) return worst;
+  }
 
   std::vector<std::uint64_t> seeds;
   for (int k = 1; k <= args.seeds; ++k)
@@ -78,13 +171,30 @@ int compare_command(const CompareArgs& args) {
       jobs.push_back({&scene, methods[m], seeds[k], out / name / folder, m, name + " " + folder});
     }
   }
+  if (world.size > 1) {
+    int code = 0;
+    const auto outcomes = run_on_ranks(jobs, args, out);
+    // Rank 0's summary may fail too: the other ranks wait for its code in mpi_max.
+    if (outcomes) {
+      code = exit_code_of(
+          [&] { return summarize(args, scene, methods, seeds, jobs, *outcomes, existed); });
+    }
+    return mpi_max(code);
+  }
   const unsigned threads = batch_threads(jobs.size(), args.threads);
   if (!args.quiet) {
     std::cerr << "compare " << scene.name << ": " << methods.size() << " method(s) x "
               << seeds.size() << " seed(s) on " << threads << " thread(s)\n";
   }
-  const std::vector<BatchOutcome> outcomes = run_batch(jobs, threads, args.quiet);
+  return summarize(args, scene, methods, seeds, jobs, run_batch(jobs, threads, args.quiet),
+                   existed);
+}
 
+// compare.json and compare.md from every job's outcome.
+int summarize(const CompareArgs& args, const Scene& scene, const std::vector<Method>& methods,
+              const std::vector<std::uint64_t>& seeds, const std::vector<BatchJob>& jobs,
+              const std::vector<BatchOutcome>& outcomes, bool existed) {
+  const std::filesystem::path out(args.out);
   // Gather per method; a skipped method leaves the comparison with its reason.
   std::vector<stats::MethodSamples> samples;
   nlohmann::json method_json = nlohmann::json::array();

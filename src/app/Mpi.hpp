@@ -2,9 +2,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// The optional MPI layer (-DBEADPACK_MPI=ON): `mpirun -n K beadpack sweep ...` gives each
-// rank the slice `--shard rank+1/K` of the runs, and rank 0 writes the summaries once every
-// rank is done, as `beadpack merge` would. Without MPI (or under one rank) every call here
+// The optional MPI layer (CMake's BEADPACK_MPI, AUTO by default): `mpirun -n K beadpack
+// sweep ...` gives each rank the slice `--shard rank+1/K` of the runs, and rank 0 writes the
+// summaries once every rank is done, as `beadpack merge` would; compare splits its runs the
+// same way. Without MPI (or under one rank) every call here
 // is the serial answer, so the rest of the command line never tests for it.
 
 namespace beadpack::app {

@@ -20,6 +20,7 @@
 
 #include "app/Batch.hpp"
 #include "app/Commands.hpp"
+#include "app/ExitCodes.hpp"
 #include "app/Mpi.hpp"
 #include "core/Errors.hpp"
 #include "core/Version.hpp"
@@ -196,16 +197,16 @@ int sweep_command(const SweepArgs& args) {
     std::vector<BatchJob> slice;
     for (std::size_t j : mine) slice.push_back(jobs[j]);
     // Ranks on one machine share its cores.
-    const unsigned threads = batch_threads(
-        slice.size(), args.threads > 0 ? args.threads
-                                       : std::max(1u, std::thread::hardware_concurrency() /
-                                                          static_cast<unsigned>(world.local_size)));
+    const unsigned cores =
+        std::max(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(world.local_size));
+    const unsigned threads = batch_threads(slice.size(), args.threads > 0 ? args.threads : cores);
     if (!args.quiet) {
       std::cerr << "sweep " << sweep.name << (sweep.is_quick ? " (quick setting)" : "")
                 << ": shard " << shard->index + 1 << " of " << shard->count << ", " << slice.size()
                 << " of " << jobs.size() << " run(s) on " << threads << " thread(s)\n";
     }
-    const std::vector<BatchOutcome> done = run_batch(slice, threads, args.quiet || world.rank > 0);
+    const std::vector<BatchOutcome> done =
+        run_batch(slice, threads, args.quiet || world.rank > 0, cores);
     // The shard's record: which runs it owned and what became of them; merge needs every
     // shard's (a run missing from the folders must be one a shard failed or skipped).
     nlohmann::json manifest;
@@ -239,15 +240,7 @@ int sweep_command(const SweepArgs& args) {
         for (std::size_t i = 0; i < shard->count; ++i)
           merged.merge_from.push_back((out / shard_file_name({i, shard->count})).string());
         // The other ranks wait in mpi_max below: an error here must not leave them there.
-        try {
-          code = sweep_command(merged);
-        } catch (const InputError& e) {
-          std::cerr << "beadpack: error: " << e.what() << "\n";
-          code = 2;
-        } catch (const std::exception& e) {
-          std::cerr << "beadpack: " << e.what() << "\n";
-          code = 1;
-        }
+        code = exit_code_of([&] { return sweep_command(merged); });
       }
       return mpi_max(failed > 0 ? std::max(code, 1) : code);
     }

@@ -2,12 +2,11 @@
 // SPDX-License-Identifier: MIT
 #include <exception>
 #include <iostream>
-#include <new>
 #include <string>
 
 #include "app/Commands.hpp"
+#include "app/ExitCodes.hpp"
 #include "app/Mpi.hpp"
-#include "core/Errors.hpp"
 #include "core/Interrupt.hpp"
 #include "core/Version.hpp"
 
@@ -48,34 +47,14 @@ int run(int argc, char** argv) {
     std::cout << cli.help();
     return 0;
   }
-  try {
-    return chosen();
-  } catch (const InputError& e) {
-    std::cerr << "beadpack: error: " << e.what() << "\n";
-    return 2;
-  } catch (const OutputError& e) {
-    std::cerr << "beadpack: " << e.what() << "\n";
-    return 1;
-  } catch (const Interrupted&) {
-    // The last OutputGuard normally ends the process first (core/Interrupt.hpp).
-    beadpack::exit_interrupted();
-  } catch (const RunError& e) {
-    std::cerr << "beadpack: run failed: " << e.what() << "\n";
-    return 1;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "beadpack: out of memory\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "beadpack: internal error: " << e.what() << "\n";
-    return 1;
-  }
+  return app::exit_code_of(chosen);
 }
 
 }  // namespace
 
 // Building the command line can fail too (out of memory): no exception leaves main.
 int main(int argc, char** argv) {
-  beadpack::app::mpi_start(argc, argv);  // a no-op unless built with -DBEADPACK_MPI=ON
+  beadpack::app::mpi_start(argc, argv);  // a no-op unless built with MPI and started by mpirun
   beadpack::install_interrupt_handlers();
   try {
     const int code = run(argc, argv);
