@@ -50,7 +50,7 @@ message(STATUS "beadpack: the Python module for ${Python3_EXECUTABLE} "
 # libraries) and no stripping.
 pybind11_add_module(python_module MODULE NO_EXTRAS Module.cpp
   ${PROJECT_SOURCE_DIR}/src/app/RunPipeline.cpp ${PROJECT_SOURCE_DIR}/src/app/ContainerArg.cpp
-  ${PROJECT_SOURCE_DIR}/src/app/AnalyzeReport.cpp)
+  ${PROJECT_SOURCE_DIR}/src/app/AnalyzeReport.cpp ${PROJECT_SOURCE_DIR}/src/app/StartPacking.cpp)
 target_link_libraries(python_module PRIVATE beadpack_core beadpack_scene beadpack_packers
   beadpack_analysis beadpack_io nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX beadpack_warnings)
 # A shared object takes only position-independent code, and GCC's default -fPIE is not enough

@@ -25,6 +25,7 @@
 #include "app/AnalyzeReport.hpp"
 #include "app/ContainerArg.hpp"
 #include "app/RunPipeline.hpp"
+#include "app/StartPacking.hpp"
 #include "core/Errors.hpp"
 #include "core/Interrupt.hpp"
 #include "core/Invariants.hpp"
@@ -403,16 +404,58 @@ std::uint64_t checked_seed(const py::handle& seed) {
   return v;
 }
 
+// run(start=...): a path (str or os.PathLike) is read as `beadpack run --from` reads it; a
+// Packing is placed as --from places a CSV file's spheres, and one read from a periodic
+// run's dump keeps its box.
+Packing start_packing(const py::object& start, const PyScene& scene) {
+  if (py::isinstance<PyPacking>(start)) {
+    const auto& given = start.cast<const PyPacking&>();
+    const std::string origin = "start=<beadpack.Packing of " +
+                               std::to_string(given.packing.size()) + " spheres" +
+                               (given.source.empty() ? "" : " from " + given.source) + ">";
+    Packing placed =
+        app::place_start_packing(given.packing, scene.scene, origin, given.vessel_known);
+    app::check_start_count(placed, scene.scene, origin);
+    return placed;
+  }
+  if (py::isinstance<py::str>(start) || py::hasattr(start, "__fspath__")) {
+    const auto path = py::module_::import("os").attr("fspath")(start).cast<std::string>();
+    Packing read = app::read_start_packing(path, scene.scene);
+    app::check_start_count(read, scene.scene, "start=" + path);
+    return read;
+  }
+  throw InputError("start=" + py::repr(start).cast<std::string>() +
+                   ": allowed: None, a packing file's path or a beadpack.Packing");
+}
+
 py::tuple run(const PyScene& scene, const std::string& method_text, const py::handle& seed_value,
-              std::optional<int> threads, py::object progress, double progress_interval) {
+              std::optional<int> threads, py::object progress, double progress_interval,
+              const py::object& start, const py::object& out) {
   const Method method = parse_method(method_text);
   const std::uint64_t seed = checked_seed(seed_value);
   if (threads && (*threads < 1 || *threads > 256))
     throw InputError("threads=" + std::to_string(*threads) +
                      ": allowed: 1 to 256 OpenMP threads, or None for all cores");
+  RunOptions options;
+  Packing first;
+  if (!start.is_none()) {
+    if (method != Method::Ls)
+      throw InputError("start=: only method=\"ls\" starts from a packing, not \"" + method_text +
+                       "\"");
+    first = start_packing(start, scene);
+    options.start = std::cref(first);
+  }
+  std::string out_dir;
+  if (!out.is_none()) {
+    if (!py::isinstance<py::str>(out) && !py::hasattr(out, "__fspath__"))
+      throw InputError("out=" + py::repr(out).cast<std::string>() +
+                       ": allowed: None or a folder's path");
+    out_dir = py::module_::import("os").attr("fspath")(out).cast<std::string>();
+    if (out_dir.empty()) throw InputError("out=\"\": give a folder's path, or None");
+  }
   // As `beadpack run` does: what the scene asks that no method can pack is the scene's error.
   try {
-    app::check_runnable(scene.scene, method);
+    app::check_runnable(scene.scene, method, options);
   } catch (const InputError& e) {
     throw ScenePyError(scene.origin + ": " + e.what());
   }
@@ -422,7 +465,11 @@ py::tuple run(const PyScene& scene, const std::string& method_text, const py::ha
   {
     py::gil_scoped_release release;
     ThreadCount thread_count(threads);
-    app::RunOutcome outcome = app::run_checked(scene.scene, method, seed, observer);
+    // With out=, the run's files as `beadpack run --out` writes them (and its analysis).
+    app::RunOutcome outcome =
+        out_dir.empty()
+            ? app::run_checked(scene.scene, method, seed, observer, options)
+            : app::run_and_analyze(scene.scene, method, seed, observer, out_dir, options);
     packing->packing = std::move(outcome.result.packing);
     record = std::move(outcome.run);
   }
@@ -630,11 +677,15 @@ PYBIND11_MODULE(beadpack, m) {
 
   m.def("run", &run, py::arg("scene"), py::arg("method") = "dem", py::arg("seed") = 1,
         py::arg("threads") = py::none(), py::arg("progress") = py::none(),
-        py::arg("progress_interval") = 1.0,
+        py::arg("progress_interval") = 1.0, py::kw_only(), py::arg("start") = py::none(),
+        py::arg("out") = py::none(),
         "Packs `scene` with `method` (dem, deposition, ls) and `seed`, as `beadpack run` does; "
         "returns (Packing, run record: what run.json holds, as a dict). `threads`: OpenMP "
         "threads for this call (None: all cores). `progress(state: dict)` is called at most "
-        "once per `progress_interval` seconds with the GIL held; the run itself releases it.");
+        "once per `progress_interval` seconds with the GIL held; the run itself releases it. "
+        "`start` (ls only, as `--from`): a packing file's path or a Packing to grow from. "
+        "`out`: a folder to write the run's files into, as `--out` (packing.csv, .vtk, .dump, "
+        "run.json, report.json).");
   m.def(
       "analyze",
       [](const PyPacking& p, const PyScene* scene, const std::optional<std::string>& container,

@@ -202,6 +202,49 @@ class AgainstCli(Same):
         self.assertEqual(scene.overrides, ["material.friction=0.4"])
         self.assertEqual(scene.to_dict()["material"]["friction"], 0.4)
 
+    def test_start_and_out_are_the_clis_from_and_out(self):
+        # ls grown from the deposition packing: `run --from FILE --out DIR` against
+        # run(start=FILE, out=DIR) and run(start=Packing): the same code, so the same bytes.
+        dep_out, *_ = self.runs["deposition"]
+        start_file = dep_out / "packing.csv"
+        tmp = Path(self.tmp.name)
+        cli("run", self.scene_path, "--method", "ls", "--seed", SEED, "--threads", THREADS,
+            "--from", start_file, "--out", tmp / "ls-cli", "--quiet")
+        packing, record = beadpack.run(self.scene, method="ls", seed=SEED, threads=THREADS,
+                                       start=start_file, out=tmp / "ls-py")
+        for name in ("packing.csv", "packing.dump", "report.json"):
+            with self.subTest(file=name):
+                self.assertEqual((tmp / "ls-py" / name).read_bytes(),
+                                 (tmp / "ls-cli" / name).read_bytes())
+        self.assertEqual(json.loads((tmp / "ls-py" / "run.json").read_text())["scene"],
+                         record["scene"])
+        positions, *_ = read_csv(tmp / "ls-cli" / "packing.csv")
+        self.assertTrue(np.array_equal(packing.positions, positions))
+        # A Packing read with the scene is the same start as its file.
+        from_packing, _ = beadpack.run(self.scene, method="ls", seed=SEED, threads=THREADS,
+                                       start=beadpack.read(str(start_file), scene=self.scene))
+        self.assertTrue(np.array_equal(from_packing.positions, positions))
+        # The start moved: ls grew the spheres from the deposition's positions, not at random
+        # (a fresh ls run of the same seed is another packing).
+        fresh, _ = beadpack.run(self.scene, method="ls", seed=SEED, threads=THREADS)
+        self.assertFalse(np.array_equal(fresh.positions, positions))
+
+    def test_start_is_refused_where_the_cli_refuses_from(self):
+        dep_out, *_ = self.runs["deposition"]
+        with self.assertRaises(beadpack.InputError) as caught:
+            beadpack.run(self.scene, method="dem", start=dep_out / "packing.csv")
+        self.assertIn("start=", str(caught.exception))
+        self.assertIn("ls", str(caught.exception))
+        # The count must be the scene's, as for --from.
+        bigger = beadpack.Scene.from_toml(str(self.scene_path))
+        bigger.set("composition.count", COUNT + 1)
+        with self.assertRaises(beadpack.InputError) as caught:
+            beadpack.run(bigger, method="ls", start=dep_out / "packing.csv")
+        self.assertIn(f"composition.count={COUNT}", str(caught.exception))
+        with self.assertRaises(beadpack.InputError) as caught:
+            beadpack.run(self.scene, method="ls", start=42)
+        self.assertIn("start=42", str(caught.exception))
+
     def test_a_run_releases_the_gil(self):
         *_, ticks, wall = self.runs["dem"]
         # Holding the GIL, the run would let this thread wake once or twice at most; released,
