@@ -12,8 +12,10 @@ it cannot be told from zero with these seeds) and the paper's experimental scatt
         results/speed-ls [--bed results/vessel-size] --out results/speed-error.png --table
 
 With --table it prints the Markdown table and the cheapest DEM setting whose errors in both
-metrics lie within the paper's scatter (φ) and 0.2 (CN: the paper's friction sensitivity),
-the setting the long sweeps use.
+metrics lie within the paper's scatter (φ) and 0.2 (CN: the paper's friction sensitivity)
+and whose every seed gave a packing, the setting the long sweeps use. A setting where some
+runs failed (not settled by dem.max_time, or an invalid packing) is marked: its figures are
+those of the runs that succeeded, and it is drawn hollow. Error bars: the sd over seeds.
 """
 import argparse
 import json
@@ -24,6 +26,9 @@ PHI = "packing_fraction.sensor"
 CN = "coordination.all.mean"
 PAPER_PHI_SCATTER = 0.03 * 0.58  # the paper's typical experimental scatter, 3 % of φ
 PAPER_CN_SENSITIVITY = 0.2       # the paper: friction 0.2–0.4 moves CN by about 0.2
+
+
+ALL_FAILED = []  # settings where no run gave a packing, with the first reason
 
 
 def load(folder):
@@ -38,8 +43,6 @@ def rows_of(sweep, method_filter=None):
             if method_filter and method != method_filter:
                 continue
             m = cell["metrics"]
-            if PHI not in m or "run.cpu_s" not in m:
-                continue
             short = {"youngs_modulus": "E", "dt_factor": "dt", "growth_rate": "rate",
                      "diameter": "D"}
             def value(v):
@@ -50,7 +53,15 @@ def rows_of(sweep, method_filter=None):
             knob = ", ".join(f"{short.get(k.split('.')[-1], k.split('.')[-1])}={value(v)}"
                              for k, v in point["parameters"].items()
                              if k not in ("container.height", "composition.count"))
+            if PHI not in m or "run.cpu_s" not in m:
+                if cell.get("failed"):
+                    ALL_FAILED.append(f"{method} {knob} ({len(cell['failed'])} runs: "
+                                      f"{cell['failed'][0].split(': ', 1)[-1][:90]}…)")
+                continue
             rows.append({"method": method, "knob": knob, "sweep": sweep["name"],
+                         "asked": (len(sweep["seeds"]) if isinstance(sweep.get("seeds"), list)
+                                   else sweep.get("seeds", m[PHI]["n"])),
+                         "failed": len(cell.get("failed", [])),
                          "cpu": m["run.cpu_s"]["mean"], "phi": m[PHI]["mean"],
                          "phi_sd": m[PHI]["sd"] or 0.0, "cn": m[CN]["mean"],
                          "cn_sd": m[CN]["sd"] or 0.0, "n": m[PHI]["n"]})
@@ -93,17 +104,25 @@ def main():
         print("| method | setting | runs | CPU s | sensor φ | |Δφ| | CN | |ΔCN| | speed-up |")
         print("|---|---|---|---|---|---|---|---|---|")
         for r in rows:
-            print(f"| {r['method']} | {r['knob']} | {r['n']} | {r['cpu']:.2f} | "
+            runs = f"{r['n']}/{r['asked']}" if r["failed"] else f"{r['n']}"
+            print(f"| {r['method']} | {r['knob']} | {runs} | {r['cpu']:.2f} | "
                   f"{r['phi']:.4f} ± {r['phi_sd']:.4f} | {r['dphi']:.4f} | "
                   f"{r['cn']:.2f} ± {r['cn_sd']:.2f} | {r['dcn']:.2f} | "
                   f"{ref['cpu'] / r['cpu']:.1f}× |")
         ok = [r for r in rows if r["method"] == "dem" and not r["knob"].startswith("bed")
-              and r["dphi"] <= PAPER_PHI_SCATTER and r["dcn"] <= PAPER_CN_SENSITIVITY]
+              and r["failed"] == 0 and r["dphi"] <= PAPER_PHI_SCATTER and r["dcn"] <= PAPER_CN_SENSITIVITY]
         if ok:
             best = min(ok, key=lambda r: r["cpu"])
             print(f"\nCheapest DEM setting within the paper's scatter (|Δφ| ≤ "
                   f"{PAPER_PHI_SCATTER:.4f}, |ΔCN| ≤ {PAPER_CN_SENSITIVITY}): {best['knob']}, "
                   f"{best['cpu']:.1f} CPU s a run, {ref['cpu'] / best['cpu']:.1f}× the finest")
+        if ALL_FAILED:
+            print("\nSettings where every run failed: " + "; ".join(dict.fromkeys(ALL_FAILED)))
+        failing = [r for r in rows if r["failed"]]
+        if failing:
+            print("\nSettings with failed runs (n/asked in the table): " +
+                  "; ".join(f"{r['method']} {r['knob']}: {r['failed']} of {r['asked']}"
+                            for r in failing))
 
     if args.out:
         import matplotlib
@@ -119,12 +138,21 @@ def main():
                 pts = [r for r in rows if r["method"] == method]
                 if not pts:
                     continue
-                ax.scatter([r["cpu"] for r in pts], [r[key] for r in pts],
-                           marker=markers[method], label=method, s=36)
+                colour = {"dem": "C0", "deposition": "C1", "ls": "C2"}[method]
+                ax.errorbar([r["cpu"] for r in pts], [r[key] for r in pts],
+                            yerr=[r[sd_key] for r in pts], fmt="none", ecolor=colour, lw=0.8)
+                whole = [r for r in pts if not r["failed"]]
+                part = [r for r in pts if r["failed"]]
+                ax.scatter([r["cpu"] for r in whole], [r[key] for r in whole],
+                           marker=markers[method], color=colour, label=method, s=36)
+                if part:
+                    ax.scatter([r["cpu"] for r in part], [r[key] for r in part],
+                               marker=markers[method], facecolors="none", edgecolors=colour,
+                               label=f"{method}, some seeds failed", s=36)
                 for r in pts:
                     ax.annotate(r["knob"], (r["cpu"], r[key]), fontsize=6,
                                 xytext=(3, 3), textcoords="offset points")
-            front = pareto(rows, key)
+            front = pareto([r for r in rows if not r["failed"]], key)  # settings that always pack
             ax.plot([r["cpu"] for r in front], [r[key] for r in front], "k-", lw=1,
                     label="Pareto front")
             ax.axhline(ref[sd_key], color="grey", ls="--", lw=1, label="finest DEM seed sd")
@@ -135,8 +163,10 @@ def main():
             ax.set_ylabel(label)
             ax.grid(alpha=0.3)
             ax.legend(fontsize=7)
+        seeds = sorted({r["asked"] for r in rows})
         fig.suptitle(f"speed against error, paper-mono-35mm (4,500 beads), "
-                     f"{ref['n']} seeds a setting, rev {dem.get('revision', '?')[:7]}", fontsize=9)
+                     f"{'/'.join(map(str, seeds))} seeds a setting (bars: sd over seeds), "
+                     f"rev {dem.get('revision', '?')[:7]}", fontsize=9)
         fig.tight_layout()
         fig.savefig(args.out, dpi=120)
 
