@@ -87,15 +87,18 @@ def plot_section(path, out):
         outline = Rectangle((o["u"][0] * mm, o["v"][0] * mm), (o["u"][1] - o["u"][0]) * mm,
                             (o["v"][1] - o["v"][0]) * mm, fill=False, lw=1.5, color="black")
     ax.add_patch(outline)
-    colours = plt.get_cmap("tab10").colors  # the SVG's palette
+    palette = plt.get_cmap("tab10").colors  # the SVG's palette
+    # By the name's rank, as the SVG: species are listed as they first appear in a file.
+    names = s["species"]
+    colours = [palette[sorted(names).index(n) % 10] for n in names]
     c = s["circles"]
     counts = [0] * len(s["species"])
     for u, v, r, sp in zip(c["u"], c["v"], c["r"], c["species"]):
-        disc = Circle((u * mm, v * mm), r * mm, facecolor=colours[sp % 10], edgecolor="black", lw=0.3)
+        disc = Circle((u * mm, v * mm), r * mm, facecolor=colours[sp], edgecolor="black", lw=0.3)
         ax.add_patch(disc)
         disc.set_clip_path(outline)
         counts[sp] += 1
-    handles = [Rectangle((0, 0), 1, 1, facecolor=colours[k % 10], edgecolor="black")
+    handles = [Rectangle((0, 0), 1, 1, facecolor=colours[k], edgecolor="black")
                for k in range(len(s["species"]))]
     ax.legend(handles, [f"{n} ({counts[k]} circles)" for k, n in enumerate(s["species"])],
               loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False)

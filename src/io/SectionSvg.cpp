@@ -112,9 +112,19 @@ std::string section_svg(const Section& s, const std::vector<std::string>& names)
   const std::string shape = s.circular ? "circle" : "rect";
   out << "<defs><clipPath id='vessel-clip'><" << shape << " " << outline << "/></clipPath></defs>\n"
       << "<g clip-path='url(#vessel-clip)' stroke='black' stroke-width='0.3'>\n";
+  // A species' colour is its name's rank among the names, not its index: a packing file
+  // lists species as they first appear, so sections of two packings (or of two heights)
+  // would otherwise swap colours. scripts/plot.py colours the same way.
+  const std::size_t species = species_count(s, names);
+  std::vector<std::size_t> colour(species);
+  for (std::size_t k = 0; k < species; ++k) {
+    colour[k] = 0;
+    for (std::size_t j = 0; j < species; ++j)
+      if (species_label(names, j) < species_label(names, k)) ++colour[k];
+  }
   for (const SectionCircle& c : s.circles) {
     out << "<circle class='bead' cx='" << px_u(c.u) << "' cy='" << px_v(c.v) << "' r='"
-        << fixed(c.radius * scale, 3) << "' fill='" << palette[c.species % palette.size()]
+        << fixed(c.radius * scale, 3) << "' fill='" << palette[colour[c.species] % palette.size()]
         << "'/>\n";
   }
   out << "</g>\n<" << shape << " class='vessel' " << outline
@@ -124,14 +134,13 @@ std::string section_svg(const Section& s, const std::vector<std::string>& names)
       << "</text>\n";
   // Legend: swatches are squares, so that the circles in the file are the beads and the
   // vessel only.
-  const std::size_t species = species_count(s, names);
   std::vector<std::size_t> per_species(species, 0);
   for (const auto& c : s.circles) ++per_species[c.species];
   const double legend_x = left + plane_w + 20.0;
   for (std::size_t k = 0; k < species; ++k) {
     const double y = top + 10.0 + 22.0 * static_cast<double>(k);
     out << "<rect x='" << fixed(legend_x, 1) << "' y='" << fixed(y, 1)
-        << "' width='14' height='14' fill='" << palette[k % palette.size()]
+        << "' width='14' height='14' fill='" << palette[colour[k] % palette.size()]
         << "' stroke='black' stroke-width='0.5'/>\n"
         << "<text x='" << fixed(legend_x + 20.0, 1) << "' y='" << fixed(y + 12.0, 1)
         << "' font-size='12'>" << escaped(species_label(names, k)) << " (" << per_species[k]

@@ -69,3 +69,14 @@ TEST_CASE("section SVG: a vertical cut is a rectangle", "[io][section]") {
   CHECK_THAT(svg, Contains("x = 5.000 mm (vertical"));
   REQUIRE(section_json(s, {"L", "S"})["fractional_position"].is_null());
 }
+
+TEST_CASE("section SVG: a species keeps its colour whatever its index", "[io][section]") {
+  // A packing file lists species as they first appear: the same beads listed S first must
+  // colour L and S as the file that lists L first does (by the name's rank, L before S).
+  Section s = three_circles();
+  for (auto& c : s.circles) c.species = 1 - c.species;  // L is now index 1
+  const std::string svg = section_svg(s, {"S", "L"});
+  REQUIRE(count_of(svg, "fill='#1f77b4'/>") == 2);  // the two L circles, as above
+  REQUIRE(count_of(svg, "fill='#ff7f0e'/>") == 1);
+  CHECK_THAT(svg, Contains(">L (2 circles)<"));
+}
