@@ -45,7 +45,8 @@ struct SweepArgs {
   bool overwrite = false;
   bool quick = false;
   bool dry_run = false;
-  std::string shard;  ///< "I/N" as given; empty: every run
+  std::string shard;    ///< "I/N" as given; empty: every run
+  std::string methods;  ///< --methods: a subset of the file's methods; empty: all of them
   /// merge: the shard folders whose runs are gathered into `out` (no run is started).
   std::vector<std::string> merge_from;
 };
@@ -120,7 +121,30 @@ int sweep_command(const SweepArgs& args) {
     shard = ShardSpec{static_cast<std::size_t>(world.rank), static_cast<std::size_t>(world.size)};
   }
   const Sweep full = load_sweep(args.sweep);
-  const Sweep sweep = args.quick ? full.quick_setting(args.sweep) : full;
+  Sweep sweep = args.quick ? full.quick_setting(args.sweep) : full;
+  if (!args.methods.empty()) {
+    // The fast methods of a study now, the slow one later into the same --out (--resume):
+    // finished runs are kept, so the later sweep.json is the whole study's.
+    if (shard || merging)
+      throw InputError("--methods " + args.methods +
+                       ": not with --shard or merge (every shard must run the file's methods)");
+    std::vector<std::string> chosen;
+    std::stringstream list(args.methods);
+    for (std::string name; std::getline(list, name, ',');) {
+      if (name.empty()) continue;
+      if (std::find(sweep.methods.begin(), sweep.methods.end(), name) == sweep.methods.end()) {
+        std::string listed;
+        for (const auto& m : sweep.methods) listed += (listed.empty() ? "" : ", ") + m;
+        throw InputError("--methods " + args.methods + ": '" + name + "' is not one of " +
+                         args.sweep + "'s methods (" + listed + ")");
+      }
+      if (std::find(chosen.begin(), chosen.end(), name) != chosen.end())
+        throw InputError("--methods " + args.methods + ": '" + name + "' is listed twice");
+      chosen.push_back(name);
+    }
+    if (chosen.empty()) throw InputError("--methods '" + args.methods + "': name at least one");
+    sweep.methods = chosen;
+  }
   check_metric_names(sweep, args.sweep);
   std::vector<Method> methods;
   for (const auto& m : sweep.methods) {
@@ -579,6 +603,9 @@ void add_sweep_command(CLI::App& cli, Action& chosen) {
   cmd->add_flag("--quick", args->quick,
                 "Run the sweep file's quick setting (its [quick] table and quick_values): "
                 "fewer seeds, methods or beads, for a first look or a smoke test");
+  cmd->add_option("--methods", args->methods,
+                  "Run only these of the sweep file's methods (comma-separated); the others "
+                  "can follow into the same --out with --resume");
   cmd->add_option("--shard", args->shard,
                   "Run only the I-th of N disjoint slices of the runs (I/N, e.g. 3/8: a batch "
                   "array's task); `beadpack merge` then writes the summaries")

@@ -1,0 +1,83 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+//
+// `sweep --methods`: the fast methods of a study first, the rest later into the same --out
+// with --resume; the finished study equals one sweep of every method.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "support/Files.hpp"
+#include "support/Process.hpp"
+#include "support/WithoutTiming.hpp"
+
+using namespace beadpack::test;
+using namespace beadpack::test::files;
+using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+
+// One point, two methods, two seeds on the quick scene (seconds).
+std::string sweep_text() {
+  return "scene = \"" + std::string(BEADPACK_SOURCE_DIR) +
+         "/experiments/scenes/quick.toml\"\n"
+         "methods = [\"deposition\", \"ls\"]\nseeds = 2\n"
+         "metrics = [\"packing_fraction.sensor\", \"coordination.all.mean\"]\n"
+         "[[parameter]]\nkey = \"deposition.trials\"\nvalues = [2]\n";
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST_CASE("sweep --methods now and the rest with --resume give the whole sweep", "[cli][sweep]") {
+  TempDir dir;
+  const auto sweep = dir / "s.toml";
+  write_text(sweep, sweep_text());
+  REQUIRE(run_beadpack({"sweep", sweep.string(), "--out", (dir / "whole").string(), "--quiet"})
+              .exit_code == 0);
+  const auto part = run_beadpack(
+      {"sweep", sweep.string(), "--methods", "deposition", "--out", (dir / "study").string()});
+  INFO(part.err);
+  REQUIRE(part.exit_code == 0);
+  // Only deposition ran, and the summary says so.
+  CHECK_FALSE(fs::exists(dir / "study" / "point-0" / "ls"));
+  CHECK(read_json(dir / "study" / "sweep.json")["methods"] == nlohmann::json({"deposition"}));
+  const auto rest =
+      run_beadpack({"sweep", sweep.string(), "--resume", "--out", (dir / "study").string()});
+  INFO(rest.err);
+  REQUIRE(rest.exit_code == 0);
+  // The deposition runs were kept, not run again.
+  CHECK_THAT(rest.err, Contains("deposition seed-1 (seed"));
+  CHECK_THAT(rest.err, Contains("finished earlier, reused"));
+  CHECK(without_timing(read_json(dir / "study" / "sweep.json")) ==
+        without_timing(read_json(dir / "whole" / "sweep.json")));
+  CHECK(read_text(dir / "study" / "sweep.csv") == read_text(dir / "whole" / "sweep.csv"));
+}
+
+TEST_CASE("sweep --methods outside the file's methods, or with --shard, is refused",
+          "[cli][sweep]") {
+  TempDir dir;
+  const auto sweep = dir / "s.toml";
+  write_text(sweep, sweep_text());
+  const auto other =
+      run_beadpack({"sweep", sweep.string(), "--methods", "dem", "--out", (dir / "o").string()});
+  CHECK(other.exit_code == 2);
+  CHECK_THAT(other.err, Contains("'dem' is not one of"));
+  CHECK_THAT(other.err, Contains("deposition, ls"));
+  CHECK_FALSE(fs::exists(dir / "o"));
+  const auto twice =
+      run_beadpack({"sweep", sweep.string(), "--methods", "ls,ls", "--out", (dir / "t").string()});
+  CHECK(twice.exit_code == 2);
+  CHECK_THAT(twice.err, Contains("listed twice"));
+  const auto sharded = run_beadpack({"sweep", sweep.string(), "--methods", "ls", "--shard", "1/2",
+                                     "--out", (dir / "s").string()});
+  CHECK(sharded.exit_code == 2);
+  CHECK_THAT(sharded.err, Contains("not with --shard"));
+}
