@@ -3,8 +3,9 @@
 #
 # The Python module `beadpack` (pybind11, Debian's pybind11-dev; numpy at run time), built into
 # build/python so that `PYTHONPATH=build/python python3 -c "import beadpack"` works without an
-# install. It links the same static libraries as the command line and compiles the three app
-# files that hold the CLI's pipeline (run, the packing input of analyze, analyze's report):
+# install. It links the same static libraries as the command line and compiles the four app
+# files that hold the CLI's pipeline (run, the packing input of analyze, analyze's report, the
+# start packing of ls --from):
 # the same code gives the same packing, bit for bit.
 
 # The interpreter must be one that has numpy: a pyenv or virtualenv python3 first on PATH may

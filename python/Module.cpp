@@ -1,8 +1,9 @@
 // Copyright (c) 2026 the beadpack authors
 // SPDX-License-Identifier: MIT
 // The Python module `beadpack`: scenes, runs, packing files and the analysis, through the
-// code the command line runs (app/RunPipeline, app/ContainerArg, app/AnalyzeReport), so a
-// seed gives the CLI's packing bit for bit and an analysis the CLI's report.json.
+// code the command line runs (app/RunPipeline, app/ContainerArg, app/AnalyzeReport,
+// app/StartPacking), so a seed gives the CLI's packing bit for bit and an analysis the CLI's
+// report.json.
 #include <omp.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
