@@ -15,11 +15,13 @@
 #include "stats/Compare.hpp"
 #include "stats/HypothesisTests.hpp"
 #include "support/Files.hpp"
+#include "support/JsonFile.hpp"
 #include "support/Process.hpp"
 #include "support/Tolerances.hpp"
 
 using namespace beadpack;
 using namespace beadpack::test;
+using beadpack::test::files::read_json;
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinRel;
 
@@ -46,10 +48,6 @@ boundary = "periodic"
 [analysis]
 sensor_inset = { wall = 0.5, base = 1.0, top = 1.0 }
 )";
-
-nlohmann::json read_json(const std::filesystem::path& p) {
-  return nlohmann::json::parse(files::read_text(p));
-}
 
 bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;

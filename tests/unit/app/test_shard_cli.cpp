@@ -12,6 +12,7 @@
 #include <string>
 
 #include "support/Files.hpp"
+#include "support/JsonFile.hpp"
 #include "support/Process.hpp"
 #include "support/WithoutTiming.hpp"
 
@@ -30,11 +31,6 @@ std::string sweep_text() {
          "methods = [\"deposition\"]\nseeds = 2\n"
          "metrics = [\"packing_fraction.sensor\", \"coordination.all.mean\"]\n"
          "[[parameter]]\nkey = \"deposition.trials\"\nvalues = [1, 3]\n";
-}
-
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
 }
 
 int run(const std::vector<std::string>& args) {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "support/Files.hpp"
+#include "support/JsonFile.hpp"
 #include "support/Process.hpp"
 #include "support/WithoutTiming.hpp"
 
@@ -27,11 +28,6 @@ std::string sweep_text() {
          "methods = [\"deposition\", \"ls\"]\nseeds = 2\n"
          "metrics = [\"packing_fraction.sensor\", \"coordination.all.mean\"]\n"
          "[[parameter]]\nkey = \"deposition.trials\"\nvalues = [2]\n";
-}
-
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
 }
 
 }  // namespace
