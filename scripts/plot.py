@@ -42,31 +42,43 @@ def plot_profiles(runs, out):
     ax.set_ylabel("height z (mm)")
     ax.set_xlim(0, 1)
     ax.legend(fontsize=8)
-    ax.set_title("Packing fraction profile")
+    ax.set_title("Packing fraction profile\n" + "\n".join(run_label(l, r) for l, r in runs),
+                 fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "profile.png"), dpi=120)
 
 
+def run_label(label, r):
+    """Method, scene, N and seed: every curve says which packing it is."""
+    return (f"{label}: {r.get('scene_name', '?')}, N {r.get('particles', '?')}, "
+            f"seed {r.get('seed', '?')}")
+
+
 def plot_coordination(runs, out):
+    """Contact counts are integers: a bar per count and run, side by side, not a step curve
+    between half-integers."""
     pairs = []
     for _, r in runs:
         for k in r.get("coordination", {}):
             if k not in pairs:
                 pairs.append(k)
-    fig, axes = plt.subplots(1, len(pairs), figsize=(3.2 * len(pairs), 3.2), squeeze=False)
+    fig, axes = plt.subplots(1, len(pairs), figsize=(3.6 * len(pairs), 3.4), squeeze=False)
+    width = 0.8 / max(1, len(runs))
     for ax, pair in zip(axes[0], pairs):
-        for label, r in runs:
+        for i, (label, r) in enumerate(runs):
             c = r.get("coordination", {}).get(pair)
             if not c or not c.get("histogram"):
                 continue
             h = c["histogram"]
             n = sum(h) or 1
-            ax.step(range(len(h)), [v / n for v in h], where="mid",
-                    label=f"{label} {c['mean']:.2f}±{c['sd']:.2f}")
+            offset = (i - (len(runs) - 1) / 2) * width
+            ax.bar([k + offset for k in range(len(h))], [v / n for v in h], width=width,
+                   label=f"{label} {c['mean']:.2f} ± {c['sd']:.2f}")
         ax.set_title(f"N {pair}")
-        ax.set_xlabel("contacts")
+        ax.set_xlabel("contacts (gap ≤ 2 r_c)")
         ax.legend(fontsize=7)
     axes[0][0].set_ylabel("fraction of sensor particles")
+    fig.suptitle("; ".join(run_label(label, r) for label, r in runs), fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "coordination.png"), dpi=120)
 
