@@ -42,6 +42,33 @@ bool outside(const Container& c, const Vec3& x, double ceiling) {
   return false;
 }
 
+/// A bed whose translational kinetic energy exceeds this many times what the fall from the
+/// insertion slab can give its beads (Σ ½ m v_impact²) is creating energy: only an unstable
+/// integration does that (gravity and static walls conserve energy, contacts dissipate it).
+/// 10 stays far above the few per cent a stable leap-frog's half-step velocities stray by,
+/// and an unstable run's energy grows exponentially, so it is reached within a few chunks.
+constexpr double energy_growth_limit = 10.0;
+
+// The end of a run that blew up or lost a bead, naming the step, the bead and the cause; when
+// dt was let past the stable limit (dem.allow_unstable = true) that is named as the cause.
+[[noreturn]] void fail_unstable(std::size_t bead, const std::string& what, const dem::Clock& clock,
+                                const DemSettings& settings, double stable_factor) {
+  std::string message = "dem: at step " + std::to_string(clock.steps) +
+                        " (t = " + format_value(clock.time) + " s) bead " +
+                        std::to_string(bead + 1) + " " + what + "; ";
+  if (settings.dt_factor > stable_factor) {
+    message += "dem.dt_factor = " + format_value(settings.dt_factor) +
+               " is above the stable limit " + format_value(stable_factor) +
+               " (let through by dem.allow_unstable = true): the integration blew up; use "
+               "dem.dt_factor <= " +
+               format_value(stable_factor);
+  } else {
+    message +=
+        "dem.dt_factor = " + format_value(settings.dt_factor) + " may be too large for this scene";
+  }
+  throw RunError(message);
+}
+
 // The method's own packing fraction is the global one (the paper's: solid volume over the
 // vessel up to the mean top of the top layer), with the one definition in geometry/.
 double own_packing_fraction(const Packing& p) {
@@ -76,7 +103,13 @@ RunResult run_dem(const Scene& scene, std::uint64_t seed, Progress& progress,
   dem::DemState& state = solver.state();
 
   const DemSettings& settings = scene.dem;
-  const double ceiling = scene.container.top() + 2.0 * scene.largest_diameter();
+  // The vessel is open at the top: a bead may be thrown above it and falls back. A light bead
+  // struck by a heavy one leaves at up to (1 + e) ≤ 2 times the impact speed (Newton's rule
+  // of restitution), rising (2 v)² / 2g above the top; nine fall heights, (3 v)² / 2g, leave
+  // room for a chain of kicks (size ratio 10 throws S beads that high). Higher is a runaway
+  // bead, which the energy check below names first in an unstable run.
+  const double throw_height = 9.0 * ts.impact_speed * ts.impact_speed / (2.0 * settings.gravity);
+  const double ceiling = scene.container.top() + 2.0 * scene.largest_diameter() + throw_height;
   const std::int64_t chunk = dem::settle_check_steps(settings, ts.dt);
   const double chunk_time = static_cast<double>(chunk) * ts.dt;
 
@@ -103,13 +136,37 @@ RunResult run_dem(const Scene& scene, std::uint64_t seed, Progress& progress,
     const dem::StepFigures figures = solver.take_step_figures();
     rebuilds += figures.rebuilds;
     const dem::Particles& p = state.particles;
+    // Once a chunk, reading the state only: a stable run's trajectory is untouched.
+    double kinetic = 0.0;
+    double fall_energy = 0.0;
+    std::size_t hottest = 0;
+    double hottest_energy = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
-      if (outside(scene.container, p.x[i], ceiling)) {
-        throw RunError("dem: bead " + std::to_string(i + 1) + " left the vessel at t = " +
-                       format_value(state.clock.time) + " s (z = " + format_value(p.x[i].z()) +
-                       " m); dem.dt_factor = " + format_value(settings.dt_factor) +
-                       " may be too large for this scene");
+      if (!p.x[i].allFinite() || !p.v[i].allFinite()) {
+        fail_unstable(i, "has a non-finite position or velocity", state.clock, settings,
+                      ts.stable_factor);
       }
+      if (outside(scene.container, p.x[i], ceiling)) {
+        fail_unstable(i, "left the vessel (z = " + format_value(p.x[i].z()) + " m)", state.clock,
+                      settings, ts.stable_factor);
+      }
+      const double half_mass = 0.5 / p.inv_mass[i];
+      const double energy = half_mass * p.v[i].squaredNorm();
+      kinetic += energy;
+      fall_energy += half_mass * ts.impact_speed * ts.impact_speed;
+      if (energy > hottest_energy) {
+        hottest_energy = energy;
+        hottest = i;
+      }
+    }
+    if (kinetic > energy_growth_limit * fall_energy) {
+      fail_unstable(hottest,
+                    "is the fastest (" + format_value(p.v[hottest].norm()) +
+                        " m/s) of a bed whose kinetic energy, " + format_value(kinetic) +
+                        " J, is more than " + format_value(energy_growth_limit) +
+                        " times what falling into the vessel gives it (" +
+                        format_value(fall_energy) + " J): energy grows",
+                    state.clock, settings, ts.stable_factor);
     }
     rule_speed = settle.rule_speed(p.v.data(), p.inv_mass.data(), p.size(), figures.max_speed);
     const bool calm = rule_speed < settings.settle_speed;

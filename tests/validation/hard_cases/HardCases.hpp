@@ -55,6 +55,32 @@ struct MonoScene {
   Scene scene() const { return parse_scene(text(), "hard.toml"); }
 };
 
+/// Two species in a 12 mm × 30 mm cylinder: L of `d_large`, S of `d_large / ratio` (fixed
+/// sizes, NaCl density), `count` beads with S taking `small_fraction` of the solid volume, the
+/// Hertz material of test::MonoScene, then `extra` (more TOML tables).
+inline Scene binary_scene(double ratio, double small_fraction, std::size_t count,
+                          const std::string& extra = {}, double d_large = 2e-3) {
+  MonoScene m;
+  m.d = d_large;
+  m.count = count;
+  m.extra = extra;
+  std::string text = m.text();
+  const auto at = text.find("[composition]");
+  std::ostringstream s;
+  s.precision(17);
+  s << "[[species]]\nname = \"S\"\ndensity = 1660.0\ndiameter = { distribution = \"fixed\", "
+       "value = "
+    << d_large / ratio << " }\n";
+  text.insert(at, s.str());
+  std::ostringstream fractions;
+  fractions.precision(17);
+  fractions << "volume_fractions = { A = " << 1.0 - small_fraction << ", S = " << small_fraction
+            << " }";
+  text.replace(text.find("volume_fractions = { A = 1.0 }"),
+               std::string("volume_fractions = { A = 1.0 }").size(), fractions.str());
+  return parse_scene(text, "hard.toml");
+}
+
 inline RunResult run_quietly(Method method, const Scene& scene, std::uint64_t seed = 1) {
   SilentProgress quiet;
   return run_method(method, scene, seed, quiet);
