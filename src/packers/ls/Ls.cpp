@@ -30,6 +30,7 @@
 #include <numbers>
 #include <numeric>
 #include <optional>
+#include <string>
 
 #include "core/Errors.hpp"
 #include "core/Invariants.hpp"
@@ -58,7 +59,10 @@ struct Setup {
   double unit = 1.0;  // d̄, m
   std::vector<std::uint16_t> species;
   std::vector<std::int64_t> ids;  // empty: 1..N
-  Container container;            // the output container, before its height is known
+  // The start packing's species names, which its species indices refer to (a CSV file's
+  // order of first appearance); empty: the scene's.
+  std::vector<std::string> species_names;
+  Container container;  // the output container, before its height is known
   bool periodic_box = false;
 };
 
@@ -149,11 +153,27 @@ Setup setup_from_scene(const Scene& scene, std::uint64_t seed) {
     const double amax = *std::max_element(a.begin(), a.end());
     const double lateral = c.is_cylinder() ? 2.0 * bounds.cylinder_radius
                                            : std::min(bounds.upper.x(), bounds.upper.y());
-    if (lateral < 2.0 * amax || height < 2.0 * amax) {
-      throw InputError("ls.boundary = container: the vessel (" +
-                       format_value(lateral * setup.unit) + " m wide, lid at " +
+    // Two limits, each named by its own key: the vessel's width is the scene's, the lid's
+    // height follows from the count (a few beads in a wide vessel put it far below a bead).
+    const double two_largest = 2.0 * amax * setup.unit;
+    if (lateral < 2.0 * amax) {
+      const std::string key = c.is_cylinder() ? "container.diameter" : "container.size";
+      throw InputError("ls.boundary = container: the vessel is " +
+                       format_value(lateral * setup.unit) + " m wide (" + key +
+                       "), narrower than two of the largest beads (" + format_value(two_largest) +
+                       " m): widen it or use ls.boundary = periodic");
+    }
+    if (height < 2.0 * amax) {
+      // The lid's height grows in proportion to the count (the same beads, more of them).
+      const double needed = std::ceil(static_cast<double>(n) * 2.0 * amax / height);
+      throw InputError("composition.count = " + std::to_string(n) +
+                       ": ls.boundary = container puts its lid where these beads fill the vessel "
+                       "at packing fraction " +
+                       format_value(jam_fraction_guess) + ", at " +
                        format_value(height * setup.unit) +
-                       " m for this count) is narrower than two of the largest beads");
+                       " m, lower than two of the largest beads (" + format_value(two_largest) +
+                       " m): raise composition.count to at least " + format_value(needed) +
+                       " or use ls.boundary = periodic");
     }
   }
   std::vector<double> r(n);
@@ -175,6 +195,7 @@ Setup setup_from_packing(const Scene& scene, const Packing& start) {
   Setup setup;
   setup.species = start.species;
   setup.ids = start.id;
+  setup.species_names = start.species_names;
   double sum = 0.0;
   for (double r : start.r) sum += 2.0 * r;
   setup.unit = sum / static_cast<double>(n);
@@ -357,7 +378,7 @@ void start_engine(const Scene& scene, std::uint64_t seed, StartPacking start,
 
 // "lsl" and the layout's number of what the loop keeps besides the engine (bumped whenever it
 // changes): a state of another packer is refused at its first word.
-constexpr std::uint32_t loop_layout = 0x6c736c01;
+constexpr std::uint32_t loop_layout = 0x6c736c02;
 
 // What the loop keeps besides the engine, for a checkpoint.
 void save_loop(StateWriter& w, const Setup& setup, const std::vector<std::size_t>& order,
@@ -366,6 +387,8 @@ void save_loop(StateWriter& w, const Setup& setup, const std::vector<std::size_t
   w.put(setup.unit);
   w.put_vector(setup.species);
   w.put_vector(setup.ids);
+  w.put(static_cast<std::uint64_t>(setup.species_names.size()));
+  for (const std::string& name : setup.species_names) w.put_string(name);
   w.put(setup.container);
   w.put(setup.periodic_box);
   w.put_vector(order);
@@ -377,6 +400,11 @@ void load_loop(StateReader& r, Setup& setup, std::vector<std::size_t>& order, do
   r.get(setup.unit);
   r.get_vector(setup.species);
   r.get_vector(setup.ids);
+  const auto names = r.get<std::uint64_t>();
+  // Each name holds at least its length: a count beyond that is a damaged state.
+  if (names > r.remaining() / sizeof(std::uint64_t)) r.fail();
+  setup.species_names.resize(names);
+  for (std::string& name : setup.species_names) name = r.get_string();
   r.get(setup.container);
   r.get(setup.periodic_box);
   r.get_vector(order);
@@ -473,7 +501,7 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress,
   }
   out.species_names.reserve(scene.species.size());
   for (const auto& sp : scene.species) out.species_names.push_back(sp.name);
-  if (start) out.species_names = start->get().species_names;
+  if (!setup.species_names.empty()) out.species_names = setup.species_names;
   out.reserve(n);
   const Domain domain = final_state.bounds.domain();
   double diameter_sum = 0.0;

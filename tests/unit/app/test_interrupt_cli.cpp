@@ -320,3 +320,56 @@ TEST_CASE(
   CHECK(missing.exit_code == 2);
   CHECK_THAT(missing.err, Contains("no checkpoint there"));
 }
+
+TEST_CASE("an ls run started --from a packing, interrupted and resumed, is byte for byte the same",
+          "[cli][interrupt][resume][ls]") {
+  TempDir dir;
+  TempDir capture;
+  // The start: quick.toml packed by deposition, its rows reordered so that an S bead comes
+  // first. A CSV's species are numbered in order of first appearance, so the start's
+  // numbering (S = 0, L = 1) is not the scene's (L = 0, S = 1): the resumed run must name
+  // them as the start does, not as the scene does.
+  const auto seed_run = dir / "start";
+  REQUIRE(run_beadpack({"run", quick, "--method", "deposition", "--seed", "5", "--out",
+                        seed_run.string(), "--quiet"})
+              .exit_code == 0);
+  const std::string csv = read_text(seed_run / "packing.csv");
+  std::vector<std::string> rows;
+  for (std::size_t at = 0; at < csv.size();) {
+    const std::size_t end = csv.find('\n', at);
+    rows.push_back(csv.substr(at, end - at));
+    at = end + 1;
+  }
+  std::size_t first_s = 1;
+  while (rows[first_s].find(",S,") == std::string::npos) ++first_s;
+  std::swap(rows[1], rows[first_s]);
+  std::string reordered;
+  for (const auto& row : rows) reordered += row + "\n";
+  const auto start = dir / "start.csv";
+  write_text(start, reordered);
+  REQUIRE(reordered.substr(reordered.find('\n') + 1).find(",S,") <
+          reordered.substr(reordered.find('\n') + 1).find(",L,"));
+
+  const std::vector<std::string> args{"run",    quick, "--method", "ls",
+                                      "--seed", "2",   "--from",   start.string()};
+  const auto whole = dir / "whole";
+  std::vector<std::string> whole_args = args;
+  whole_args.insert(whole_args.end(), {"--out", whole.string(), "--quiet"});
+  const auto w = run_beadpack(whole_args);
+  INFO(w.err);
+  REQUIRE(w.exit_code == 0);
+
+  const auto stopped = dir / "stopped";
+  const auto r = interrupt_after_checkpoint(args, stopped, capture);
+  REQUIRE(r.exit_code == 130);
+  REQUIRE(names_in(stopped) == std::set<std::string>{"checkpoint.bin"});
+  // The checkpoint holds the start's state: --from is not given again.
+  const auto resumed = run_beadpack({"run", "--resume", stopped.string(), "--quiet"});
+  INFO(resumed.err);
+  REQUIRE(resumed.exit_code == 0);
+  for (const char* name : {"packing.csv", "packing.dump", "packing.vtk"}) {
+    INFO(name);
+    CHECK(read_text(stopped / name) == read_text(whole / name));
+  }
+  CHECK(names_in(stopped) == names_in(whole));
+}

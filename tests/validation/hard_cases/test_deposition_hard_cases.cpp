@@ -98,3 +98,19 @@ TEST_CASE("deposition hard case: beads nearly as wide as the vessel stack up",
   CHECK_THAT(z.front(), WithinAbs(0.5 * m.d, tol::round_off * m.d));
   for (std::size_t k = 1; k < z.size(); ++k) CHECK(z[k] - z[k - 1] >= rise * (1 - tol::geometry));
 }
+
+TEST_CASE("deposition hard case: size ratio 10", "[deposition][slow][hard]") {
+  // 2 mm and 0.2 mm beads, S 10 % of the solid: N_S / N_L = (0.1 / 0.9) · 10³ ≈ 111, so 18 L
+  // and 1,982 S. A small bead falls into the grooves between large ones and rests on
+  // supports of both sizes; the cell grid holds both sizes. Every rest position is exact
+  // (closed form), so overlaps are round-off.
+  const Scene scene = test::binary_scene(10.0, 0.1, 2000);
+  const RunResult result = test::run_quietly(Method::Deposition, scene);
+  test::require_sound(result, scene, tol::hard_overlap_rel);
+  std::size_t small = 0;
+  for (const std::uint16_t s : result.packing.species) small += s == 1 ? 1 : 0;
+  CHECK(small == planned_count(scene) - 18);
+  // Each bead rests on something: none lower than its radius above the floor (round-off).
+  for (std::size_t i = 0; i < result.packing.size(); ++i)
+    CHECK(result.packing.x[i].z() >= result.packing.r[i] * (1.0 - tol::round_off));
+}
