@@ -13,10 +13,13 @@
 #include <sstream>
 #include <thread>
 
+#include "app/RunCheckpoints.hpp"
 #include "app/RunPipeline.hpp"
 #include "core/Errors.hpp"
 #include "core/Version.hpp"
 #include "io/AtomicFile.hpp"
+#include "io/Checkpoint.hpp"
+#include "scene/SceneFile.hpp"
 #include "scene/SceneJson.hpp"
 #include "stats/Compare.hpp"
 
@@ -39,6 +42,24 @@ void flatten(const nlohmann::json& j, const std::string& prefix, Metrics& out) {
     out[prefix] = j.get<double>();
   }
   // arrays, strings and nulls are not metrics
+}
+
+// The state `job` left in its folder when an interrupt stopped it: the checkpoint of this build
+// for this very method, seed and scene, else none (the job then starts afresh and a later
+// interrupt replaces the file).
+std::optional<std::string> saved_state(const BatchJob& job, const Checkpoint& identity) {
+  const std::filesystem::path path = job.dir / checkpoint_file_name;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return std::nullopt;
+  try {
+    Checkpoint saved = read_checkpoint(path);
+    if (saved.method != identity.method || saved.seed != identity.seed ||
+        saved.scene_toml != identity.scene_toml)
+      return std::nullopt;
+    return std::move(saved.state);
+  } catch (const InputError&) {
+    return std::nullopt;  // another build's, or damaged: not this run's state
+  }
 }
 
 std::optional<nlohmann::json> read_json_file(const std::filesystem::path& path) {
@@ -142,7 +163,35 @@ std::vector<BatchOutcome> run_batch(const std::vector<BatchJob>& jobs, unsigned 
       }
       try {
         SilentProgress progress;
-        const RunOutcome r = run_and_analyze(*job.scene, job.method, job.seed, progress, job.dir);
+        RunOptions options;
+        std::string saved;  // the bytes options.resume_state views
+        std::optional<RunCheckpoints> checkpoints;
+        if (!job.resume_command.empty()) {
+          Checkpoint identity;
+          identity.method = std::string(method_name(job.method));
+          identity.seed = job.seed;
+          identity.scene_toml = scene_to_toml(*job.scene);
+          if (job.resume) {
+            if (auto state = saved_state(job, identity)) {
+              saved = std::move(*state);
+              options.resume_state = saved;
+              if (!quiet) {
+                std::lock_guard lock(mutex);
+                std::cerr << job.label << " (seed " << job.seed << "): continuing from "
+                          << (job.dir / checkpoint_file_name).string() << "\n";
+              }
+            }
+          }
+          checkpoints.emplace(job.dir, std::move(identity), 0.0, job.resume_command);
+          options.checkpoint = &*checkpoints;
+        }
+        const RunOutcome r =
+            run_and_analyze(*job.scene, job.method, job.seed, progress, job.dir, options);
+        // The run is whole: its checkpoint would only resume what is done.
+        if (checkpoints) {
+          std::error_code ignored;
+          std::filesystem::remove(checkpoints->path(), ignored);
+        }
         out.metrics = run_metrics(r.report, &r.run);
         out.wall_s = r.result.info.wall_s;
         out.status = BatchOutcome::Status::Done;

@@ -42,6 +42,11 @@ struct BatchJob {
   /// Reuse what an interrupted batch left in `dir` when it is this very run: see
   /// finished_run.
   bool resume = false;
+  /// Not empty: a SIGINT or SIGTERM while the job packs leaves its state in
+  /// dir/checkpoint.bin (app/RunCheckpoints.hpp), and the interrupt message names this
+  /// command to continue; a job with `resume` then continues from that checkpoint when it is
+  /// this very run's (method, seed, scene and build), bit for bit as if never stopped.
+  std::string resume_command;
 };
 
 /// What became of one job.

@@ -9,8 +9,10 @@
 
 namespace beadpack::app {
 
-RunCheckpoints::RunCheckpoints(std::filesystem::path dir, Checkpoint identity, double every_s)
-    : m_dir(std::move(dir)), m_identity(std::move(identity)) {
+RunCheckpoints::RunCheckpoints(std::filesystem::path dir, Checkpoint identity, double every_s,
+                               std::string resume)
+    : m_dir(std::move(dir)), m_identity(std::move(identity)), m_resume(std::move(resume)) {
+  if (m_resume.empty()) m_resume = resume_command(m_dir);
   if (every_s > 0.0) {
     m_every = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(every_s));
     m_next = Clock::now() + m_every;
@@ -31,12 +33,12 @@ void RunCheckpoints::save(std::string state) {
   if (m_every > Clock::duration::zero()) m_next = Clock::now() + m_every;
   if (interrupt_signal() != 0) {
     set_interrupt_message("beadpack: interrupted; checkpoint written to " + path().string() +
-                          "; continue with: " + resume_command(m_dir));
+                          "; continue with: " + m_resume);
     throw Interrupted();
   }
   // A signal that comes after the packer's last look at it ends the run without a new one.
   set_interrupt_message("beadpack: interrupted; the last checkpoint is " + path().string() +
-                        "; continue with: " + resume_command(m_dir));
+                        "; continue with: " + m_resume);
 }
 
 std::string resume_command(const std::filesystem::path& dir) {

@@ -18,8 +18,10 @@ namespace beadpack::app {
 /// (run_and_analyze holds an OutputGuard) and the packer saves at its next chunk boundary.
 class RunCheckpoints final : public Checkpointing {
  public:
-  /// `identity`: the build, method, seed and scene every checkpoint carries.
-  RunCheckpoints(std::filesystem::path dir, Checkpoint identity, double every_s);
+  /// `identity`: the build, method, seed and scene every checkpoint carries; `resume`: the
+  /// command the interrupt message names to continue (empty: resume_command(dir)).
+  RunCheckpoints(std::filesystem::path dir, Checkpoint identity, double every_s,
+                 std::string resume = {});
 
   bool due() override;
   void save(std::string state) override;
@@ -31,6 +33,7 @@ class RunCheckpoints final : public Checkpointing {
   using Clock = std::chrono::steady_clock;
   std::filesystem::path m_dir;
   Checkpoint m_identity;
+  std::string m_resume;
   Clock::duration m_every{};
   Clock::time_point m_next;
   int m_saved = 0;

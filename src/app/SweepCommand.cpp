@@ -22,6 +22,7 @@
 #include "app/Commands.hpp"
 #include "app/Mpi.hpp"
 #include "core/Errors.hpp"
+#include "core/Interrupt.hpp"
 #include "core/Version.hpp"
 #include "io/AtomicFile.hpp"
 #include "scene/EnumNames.hpp"
@@ -175,6 +176,12 @@ int sweep_command(const SweepArgs& args) {
   for (std::size_t k = 1; k <= sweep.seeds; ++k)
     seeds.push_back(stats::derived_seed(sweep.seed, k));
 
+  // A run stopped by SIGINT or SIGTERM leaves its checkpoint in its folder, and this command
+  // continues it there (app/Batch.hpp).
+  const std::string resume = "beadpack sweep " + args.sweep + (args.quick ? " --quick" : "") +
+                             " --out " + args.out +
+                             (args.shard.empty() ? "" : " --shard " + args.shard) + " --resume";
+  set_interrupt_message("beadpack: interrupted; continue with: " + resume);
   std::vector<BatchJob> jobs;
   for (std::size_t p = 0; p < points.size(); ++p) {
     for (std::size_t m = 0; m < methods.size(); ++m) {
@@ -183,10 +190,10 @@ int sweep_command(const SweepArgs& args) {
         const std::string folder = "point-" + std::to_string(p);
         // A method skipped at one point (say the scene leaves no sensor) may run at others:
         // the skip group is the (point, method) pair.
-        jobs.push_back({&scenes[p], methods[m], seeds[k],
-                        out / folder / name / ("seed-" + std::to_string(k + 1)),
-                        p * methods.size() + m,
-                        folder + " " + name + " seed-" + std::to_string(k + 1), args.resume});
+        jobs.push_back(
+            {&scenes[p], methods[m], seeds[k],
+             out / folder / name / ("seed-" + std::to_string(k + 1)), p * methods.size() + m,
+             folder + " " + name + " seed-" + std::to_string(k + 1), args.resume, resume});
       }
     }
   }
@@ -579,7 +586,8 @@ void add_sweep_command(CLI::App& cli, Action& chosen) {
   cmd->add_flag("--quiet", args->quiet, "No progress on stderr");
   cmd->add_flag("--resume", args->resume,
                 "Continue an interrupted sweep into the same --out: a run whose folder holds "
-                "this build's finished run of the same scene and seed is reused, not redone");
+                "this build's finished run of the same scene and seed is reused, not redone, "
+                "and one interrupted while it packed goes on from its checkpoint.bin");
   cmd->add_flag("--overwrite", args->overwrite,
                 "Reuse a non-empty --out: remove what an earlier sweep wrote there first")
       ->excludes("--resume");

@@ -39,8 +39,8 @@ struct Started {
   std::optional<int> signal;  ///< sent this long after the start
   std::chrono::milliseconds after{0};
   std::optional<rlim_t> file_size_limit;  ///< RLIMIT_FSIZE of the child, bytes
-  /// When set, the signal is sent as soon as an entry of this folder starts with this prefix
-  /// (polled every millisecond; `after` is then ignored).
+  /// When set, the signal is sent `after` an entry of this folder starts with this prefix
+  /// (polled every millisecond) has appeared.
   std::optional<std::pair<std::filesystem::path, std::string>> when_entry;
 };
 
@@ -92,6 +92,7 @@ CommandResult run_beadpack_with(const std::vector<std::string>& args, const Star
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
+    std::this_thread::sleep_for(how.after);
     ::kill(pid, *how.signal);
   } else if (how.signal) {
     std::this_thread::sleep_for(how.after);
@@ -372,4 +373,60 @@ TEST_CASE("an ls run started --from a packing, interrupted and resumed, is byte 
     CHECK(read_text(stopped / name) == read_text(whole / name));
   }
   CHECK(names_in(stopped) == names_in(whole));
+}
+
+TEST_CASE("a sweep interrupted in a run continues that run from its checkpoint with --resume",
+          "[cli][interrupt][resume][sweep]") {
+  TempDir dir;
+  TempDir capture;
+  // Two seeds of scene_args' dem run (about two CPU seconds each), one after the other.
+  write_text(dir / "sweep.toml", "scene = \"" + quick + R"("
+methods = ["dem"]
+seeds = 2
+set = ["composition.count=300", "container.diameter=0.01", "dem.dt_factor=0.1",
+       "dem.settle_speed=5e-3"]
+metrics = ["packing_fraction.global", "run.steps"]
+[[parameter]]
+key = "material.friction"
+values = [0.3]
+)");
+  const std::string sweep = (dir / "sweep.toml").string();
+  const auto whole = dir / "whole";
+  const auto w =
+      run_beadpack({"sweep", sweep, "--out", whole.string(), "--threads", "1", "--quiet"});
+  INFO(w.err);
+  REQUIRE(w.exit_code == 0);
+
+  // Stopped 0.3 s after the first run's folder is whole: the second run is then packing.
+  const auto stopped = dir / "stopped";
+  const auto runs = stopped / "point-0" / "dem";
+  const auto r =
+      run_beadpack_with({"sweep", sweep, "--out", stopped.string(), "--threads", "1", "--quiet"},
+                        {SIGINT, std::chrono::milliseconds(300), std::nullopt,
+                         std::pair{runs, std::string("seed-1")}},
+                        capture);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 130);
+  const auto checkpoint = runs / "seed-2" / "checkpoint.bin";
+  CHECK(r.err == "beadpack: interrupted; checkpoint written to " + checkpoint.string() +
+                     "; continue with: beadpack sweep " + sweep + " --out " + stopped.string() +
+                     " --resume\n");
+  REQUIRE(names_in(runs / "seed-2") == std::set<std::string>{"checkpoint.bin"});
+
+  const auto again =
+      run_beadpack({"sweep", sweep, "--out", stopped.string(), "--threads", "1", "--resume"});
+  INFO(again.err);
+  REQUIRE(again.exit_code == 0);
+  CHECK_THAT(again.err, Contains("seed-1 (seed") && Contains("reused from"));
+  CHECK_THAT(again.err, Contains("continuing from " + checkpoint.string()));
+  // The continued run is the uninterrupted sweep's, bit for bit (its steps too), and the
+  // finished run keeps no checkpoint.
+  for (const char* seed : {"seed-1", "seed-2"}) {
+    for (const char* name : {"packing.csv", "packing.dump", "packing.vtk"}) {
+      INFO(seed << "/" << name);
+      CHECK(read_text(runs / seed / name) == read_text(whole / "point-0" / "dem" / seed / name));
+    }
+    CHECK(names_in(runs / seed) == names_in(whole / "point-0" / "dem" / seed));
+  }
+  CHECK(read_text(stopped / "sweep.csv") == read_text(whole / "sweep.csv"));
 }
