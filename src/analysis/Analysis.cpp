@@ -44,7 +44,7 @@ double window_front_radius(const AnalysisSettings& settings) {
 }
 
 AnalysisResult analyze_packing(const Packing& packing, const AnalysisSettings& settings,
-                               std::uint64_t seed) {
+                               std::uint64_t seed, bool keep_shallow_bed) {
   AnalysisResult out;
   out.particles = packing.size();
   out.species_names = packing.species_names;
@@ -61,7 +61,16 @@ AnalysisResult analyze_packing(const Packing& packing, const AnalysisSettings& s
   const ObservableSet& wants = out.observables;
   {
     const StepTimer timer(out, "packing_fraction");
-    out.fractions = compute_packing_fractions(packing, settings.sensor_inset);
+    out.fractions = compute_packing_fractions(packing, settings.sensor_inset, keep_shallow_bed);
+  }
+  if (!out.fractions.shallow_bed.empty()) {
+    // No sample to measure: what is measured in the sensor is left out, as when
+    // [analysis] observables leaves it out; the profile (its sensor mean null), the parking
+    // numbers and the tessellation do not need it.
+    for (const auto& [o, name] : observable_names) {
+      if (o != Observable::Profile && o != Observable::Parking && o != Observable::Tessellation)
+        out.observables.turn_off(o);
+    }
   }
   const Region& sensor = out.fractions.sensor_region;
 

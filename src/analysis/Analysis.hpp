@@ -79,8 +79,11 @@ std::string pair_name(const std::vector<std::string>& names, std::size_t a, std:
 double window_front_radius(const AnalysisSettings& settings);
 
 /// Runs the computes `settings` asks for (ObservableSet::of) on `packing`; `seed` drives
-/// the parking trials.
+/// the parking trials. A bed too shallow for the sensor's base and top insets throws
+/// InputError, or with `keep_shallow_bed` is analysed without a sensor: the sensor figures
+/// are NaN, the observables measured in the sensor are left out, and
+/// `fractions.shallow_bed` says why (the packer's work is kept; report.json warns).
 AnalysisResult analyze_packing(const Packing& packing, const AnalysisSettings& settings,
-                               std::uint64_t seed);
+                               std::uint64_t seed, bool keep_shallow_bed = false);
 
 }  // namespace beadpack

@@ -31,6 +31,7 @@ class ObservableSet {
     return set;
   }
   bool operator()(Observable o) const { return m_on[index(o)]; }
+  void turn_off(Observable o) { m_on[index(o)] = false; }
 
   /// Left out of the default set above `costly_observables_limit` spheres.
   static constexpr bool costly(Observable o) {

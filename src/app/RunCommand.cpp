@@ -198,6 +198,11 @@ int run_command(const RunArgs& args) {
   // The run is whole: its checkpoint would only resume what is done.
   std::error_code ignored;
   std::filesystem::remove(checkpoints.path(), ignored);
+  // Not progress: said with --quiet too.
+  if (const auto it = outcome.report.find("warnings"); it != outcome.report.end()) {
+    for (const auto& warning : *it)
+      std::cerr << "beadpack: warning: " << warning.get<std::string>() << "\n";
+  }
   if (!args.quiet) {
     const auto& info = outcome.result.info;
     std::cerr << method_text << ": " << outcome.result.packing.size() << " particles, phi "

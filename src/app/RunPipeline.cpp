@@ -147,7 +147,9 @@ RunOutcome run_and_analyze(const Scene& scene, Method method, std::uint64_t seed
                            const RunOptions& options) {
   RunOutcome outcome = run_checked(scene, method, seed, progress, options);
   const Packing& packing = outcome.result.packing;
-  outcome.report = analysis_report(packing, scene.analysis, seed);
+  // The packer's work is kept when the bed is too shallow for the sensor (the scene's
+  // estimate, check_fits, let it through): the report warns instead.
+  outcome.report = analysis_report(packing, scene.analysis, seed, /*keep_shallow_bed=*/true);
   outcome.report["method"] = std::string(method_name(method));
   outcome.report["seed"] = seed;
   outcome.report["revision"] = outcome.run["revision"];

@@ -8,6 +8,7 @@
 // from the walls).
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "core/Packing.hpp"
@@ -28,6 +29,11 @@ double fill_height(const Packing& packing);
 /// sensor is the whole box. Throws InputError when the insets leave nothing.
 Region sensor_region(const Packing& packing, const RegionInset& inset, double fill_height);
 
+/// Whether the insets leave a sensor region across the container (the wall inset alone):
+/// when they do and sensor_region still throws, the bed is too shallow for the base and top
+/// insets.
+bool sensor_region_across(const Packing& packing, const RegionInset& inset);
+
 /// Exact solid volume of the packing inside `region`, m³ (closed-form sphere ∩ region volumes).
 double solid_volume_in(const Packing& packing, const Region& region);
 
@@ -45,8 +51,15 @@ struct PackingFractions {
   /// The inset the sensor was cut with, in both units (largest diameter = 2 max r).
   RegionInset inset_metres;
   RegionInset inset_diameters;
+  /// Not empty when the bed is too shallow for the base and top insets (and
+  /// `keep_shallow_bed` was given): why there is no sensor. `sensor` and `species_sensor` are
+  /// then NaN, `sensor_particles` 0 and `sensor_region` the empty band the insets leave.
+  std::string shallow_bed;
 };
 
-PackingFractions compute_packing_fractions(const Packing& packing, const RegionInset& inset);
+/// The fractions of `packing`. A bed too shallow for the sensor's base and top insets throws
+/// InputError (sensor_region), or with `keep_shallow_bed` is measured without a sensor.
+PackingFractions compute_packing_fractions(const Packing& packing, const RegionInset& inset,
+                                           bool keep_shallow_bed = false);
 
 }  // namespace beadpack

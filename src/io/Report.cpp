@@ -223,8 +223,8 @@ void add_structure(json& j, const AnalysisResult& a) {
 }  // namespace
 
 nlohmann::json analysis_report(const Packing& packing, const AnalysisSettings& settings,
-                               std::uint64_t seed) {
-  return analysis_report(analyze_packing(packing, settings, seed), seed);
+                               std::uint64_t seed, bool keep_shallow_bed) {
+  return analysis_report(analyze_packing(packing, settings, seed, keep_shallow_bed), seed);
 }
 
 nlohmann::json analysis_report(const AnalysisResult& a, std::uint64_t seed) {
@@ -319,6 +319,12 @@ nlohmann::json analysis_report(const AnalysisResult& a, std::uint64_t seed) {
   if (a.metal) report["metal"] = metal_json(*a.metal);
   if (a.permeability) report["permeability"] = permeability_json(*a.permeability);
   add_structure(report, a);
+  if (!a.fractions.shallow_bed.empty()) {
+    report["warnings"] = json::array(
+        {a.fractions.shallow_bed +
+         "; the packing is kept, its sensor figures are null and the observables measured in "
+         "the sensor are left out"});
+  }
   return report;
 }
 

@@ -51,6 +51,31 @@ TEST_CASE("sensor region: insets in largest diameters, error when nothing is lef
                                  tol::round_off));
 }
 
+TEST_CASE("a bed too shallow for the sensor throws, or is measured without one when kept",
+          "[analysis]") {
+  // One layer of 2 mm spheres on the floor of a 35 mm cylinder: fill height 2 mm, while the
+  // default base and top insets take 2 + 2 diameters = 8 mm.
+  Packing p;
+  p.container = Container::cylinder(0.035, 0.1);
+  p.species_names = {"L"};
+  for (int k = -3; k <= 3; ++k) p.add(Vec3(0.0025 * k, 0, 0.001), 0.001, 0);
+  const RegionInset inset{1.0, 2.0, 2.0};
+  REQUIRE_THROWS_AS(compute_packing_fractions(p, inset), InputError);
+  const PackingFractions kept = compute_packing_fractions(p, inset, true);
+  CHECK_THAT(kept.shallow_bed, Catch::Matchers::Contains("analysis.sensor_inset"));
+  CHECK(std::isnan(kept.sensor));
+  CHECK(std::isnan(kept.species_sensor[0]));
+  CHECK(kept.sensor_particles == 0);
+  // The global figure does not need the sensor: seven spheres over the cylinder to 2 mm.
+  CHECK_THAT(kept.global, WithinRel(7.0 * 4.0 / 3.0 * pi * 1e-9 / (pi * 0.0175 * 0.0175 * 0.002),
+                                    tol::round_off));
+  // A wall inset (9 d = 18 mm) wider than the radius leaves nothing across, whatever the bed:
+  // still refused.
+  CHECK(sensor_region_across(p, inset));
+  CHECK_FALSE(sensor_region_across(p, {9.0, 2.0, 2.0}));
+  CHECK_THROWS_AS(compute_packing_fractions(p, {9.0, 2.0, 2.0}, true), InputError);
+}
+
 TEST_CASE("planar profile of simple cubic is exact in every plane", "[analysis]") {
   // Periodic SC of diameter d: a plane at height t from a layer's centres cuts one disc of
   // radius √(r² − t²) per cell of area d², so φ(t) = π (r² − t²)/d².

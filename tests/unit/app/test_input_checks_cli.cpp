@@ -154,6 +154,28 @@ TEST_CASE("a --from packing of another count than the scene's is refused", "[cli
   check_refused(r, "composition.count");
   CHECK_THAT(r.err, Contains("holds 3 spheres") && Contains("800"));
   CHECK_FALSE(std::filesystem::exists(out));
+
+  // A start larger than the scene's count: refused the same way, not recorded as 800 ...
+  const auto big = dir / "big";
+  REQUIRE(run_beadpack({"run", quick, "--method", "deposition", "--set", "composition.count=900",
+                        "--out", big.string(), "--quiet"})
+              .exit_code == 0);
+  const auto larger =
+      run_beadpack({"run", quick, "--method", "ls", "--from", (big / "packing.csv").string(),
+                    "--out", out.string(), "--quiet"});
+  check_refused(larger, "composition.count");
+  CHECK_THAT(larger.err, Contains("holds 900 spheres") && Contains("is 800") &&
+                             Contains("--set composition.count=900"));
+  CHECK_FALSE(std::filesystem::exists(out));
+  // ... and reconciled by the count it names: run.json's scene then has the packing's count.
+  const auto reconciled =
+      run_beadpack({"run", quick, "--method", "ls", "--from", (big / "packing.csv").string(),
+                    "--set", "composition.count=900", "--out", out.string(), "--quiet"});
+  INFO(reconciled.err);
+  REQUIRE(reconciled.exit_code == 0);
+  const auto run = nlohmann::json::parse(read_text(out / "run.json"));
+  CHECK(run["particles"] == 900);
+  CHECK(run["scene"]["composition"]["count"] == 900);
 }
 
 TEST_CASE("bad values exit 2 naming the key, not as internal errors", "[cli]") {
@@ -209,6 +231,35 @@ TEST_CASE("a scene that cannot give a sensor region or a CSV is refused before t
                     "composition.count=300", "--out", compare_out.string(), "--quiet"});
   check_refused(c, "no method produced a run");
   CHECK_FALSE(std::filesystem::exists(compare_out));
+}
+
+TEST_CASE("a bed the estimate lets through but too shallow for the sensor keeps its packing",
+          "[cli]") {
+  TempDir dir;
+  // Issue 16's case, shallower: quick.toml's 1:3 mixture (2.25 and 0.75 mm, about one L to
+  // three S by number) in a box 20 large diameters wide (45 mm). 5,500 beads make a bed of
+  // about 8.4 mm at the estimate's loosest φ = 0.55, above the 8 mm the default insets take
+  // at the smallest largest bead (2 mm), so the run starts; deposition's fill height (the
+  // mean top of its top layer) is 9.5 mm, below the 10 mm the insets take at the largest
+  // bead drawn (2.5 mm). The packing is kept, the sensor figures are null and report.json
+  // and stderr warn. (10,000 beads, the issue's own case, give a 16 mm bed and a sensor.)
+  const auto out = dir / "shallow";
+  const auto r = run_beadpack({"run", quick, "--method", "deposition", "--set",
+                               "container={ shape = \"box\", size = [0.045, 0.045, 0.1] }", "--set",
+                               "composition.count=5500", "--out", out.string(), "--quiet"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.err, StartsWith("beadpack: warning: analysis.sensor_inset"));
+  for (const char* name : {"packing.csv", "packing.dump", "packing.vtk", "run.json"})
+    CHECK(std::filesystem::exists(out / name));
+  const auto report = nlohmann::json::parse(read_text(out / "report.json"));
+  CHECK(report["packing_fraction"]["sensor"].is_null());
+  CHECK(report["packing_fraction"]["species"]["L"]["sensor"].is_null());
+  CHECK(report["packing_fraction"]["global"].is_number());
+  CHECK_FALSE(report.contains("coordination"));
+  REQUIRE(report["warnings"].size() == 1);
+  CHECK_THAT(report["warnings"][0].get<std::string>(),
+             Contains("leaves no sensor region") && Contains("the packing is kept"));
 }
 
 TEST_CASE("a species the fractions ask for but the count leaves out is refused", "[cli]") {
