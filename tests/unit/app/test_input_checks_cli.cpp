@@ -231,6 +231,21 @@ TEST_CASE("a scene that cannot give a sensor region or a CSV is refused before t
                     "composition.count=300", "--out", compare_out.string(), "--quiet"});
   check_refused(c, "no method produced a run");
   CHECK_FALSE(std::filesystem::exists(compare_out));
+  // And sweep, when no point can run.
+  write_text(dir / "sweep.toml", "scene = \"" + quick + R"("
+methods = ["deposition", "ls"]
+seeds = 1
+set = ["composition.count=300"]
+[[parameter]]
+key = "material.friction"
+values = [0.3, 0.5]
+)");
+  const auto sweep_out = dir / "sweep";
+  const auto w = run_beadpack(
+      {"sweep", (dir / "sweep.toml").string(), "--out", sweep_out.string(), "--quiet"});
+  check_refused(w, "no run of the sweep finished");
+  CHECK_THAT(w.err, Contains("analysis.sensor_inset"));
+  CHECK_FALSE(std::filesystem::exists(sweep_out));
 }
 
 TEST_CASE("a bed the estimate lets through but too shallow for the sensor keeps its packing",
