@@ -130,7 +130,8 @@ TEST_CASE("dem hard case: a very stiff material with the automatic time step",
   const auto* dt = result.info.find("dt");
   REQUIRE(dt != nullptr);
   CHECK(std::get<double>(*dt) == dt_of(scene));
-  // t_c ∝ E*^(-2/5) at the same impact speed (Hertz 1882; Johnson 1985, §11.4): 1e4^(2/5).
+  // t_c ∝ E*^(-2/5) at the same impact speed (Hertz 1882; Johnson 1985, Contact Mechanics, on
+  // impact): 1e4^(2/5).
   CHECK_THAT(dt_of(m.scene()) / dt_of(scene),
              Catch::Matchers::WithinRel(std::pow(1e4, 0.4), tol::round_off));
 }
