@@ -39,8 +39,8 @@ struct Started {
   std::optional<int> signal;  ///< sent this long after the start
   std::chrono::milliseconds after{0};
   std::optional<rlim_t> file_size_limit;  ///< RLIMIT_FSIZE of the child, bytes
-  /// When set, the signal is sent as soon as an entry of this folder starts with this prefix
-  /// (polled every millisecond; `after` is then ignored).
+  /// When set, the signal is sent `after` an entry of this folder starts with this prefix
+  /// (polled every millisecond) has appeared.
   std::optional<std::pair<std::filesystem::path, std::string>> when_entry;
 };
 
@@ -92,6 +92,7 @@ CommandResult run_beadpack_with(const std::vector<std::string>& args, const Star
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
+    std::this_thread::sleep_for(how.after);
     ::kill(pid, *how.signal);
   } else if (how.signal) {
     std::this_thread::sleep_for(how.after);
@@ -319,4 +320,113 @@ TEST_CASE(
   const auto missing = run_beadpack({"run", "--resume", stopped.string()});
   CHECK(missing.exit_code == 2);
   CHECK_THAT(missing.err, Contains("no checkpoint there"));
+}
+
+TEST_CASE("an ls run started --from a packing, interrupted and resumed, is byte for byte the same",
+          "[cli][interrupt][resume][ls]") {
+  TempDir dir;
+  TempDir capture;
+  // The start: quick.toml packed by deposition, its rows reordered so that an S bead comes
+  // first. A CSV's species are numbered in order of first appearance, so the start's
+  // numbering (S = 0, L = 1) is not the scene's (L = 0, S = 1): the resumed run must name
+  // them as the start does, not as the scene does.
+  const auto seed_run = dir / "start";
+  REQUIRE(run_beadpack({"run", quick, "--method", "deposition", "--seed", "5", "--out",
+                        seed_run.string(), "--quiet"})
+              .exit_code == 0);
+  const std::string csv = read_text(seed_run / "packing.csv");
+  std::vector<std::string> rows;
+  for (std::size_t at = 0; at < csv.size();) {
+    const std::size_t end = csv.find('\n', at);
+    rows.push_back(csv.substr(at, end - at));
+    at = end + 1;
+  }
+  std::size_t first_s = 1;
+  while (rows[first_s].find(",S,") == std::string::npos) ++first_s;
+  std::swap(rows[1], rows[first_s]);
+  std::string reordered;
+  for (const auto& row : rows) reordered += row + "\n";
+  const auto start = dir / "start.csv";
+  write_text(start, reordered);
+  REQUIRE(reordered.substr(reordered.find('\n') + 1).find(",S,") <
+          reordered.substr(reordered.find('\n') + 1).find(",L,"));
+
+  const std::vector<std::string> args{"run",    quick, "--method", "ls",
+                                      "--seed", "2",   "--from",   start.string()};
+  const auto whole = dir / "whole";
+  std::vector<std::string> whole_args = args;
+  whole_args.insert(whole_args.end(), {"--out", whole.string(), "--quiet"});
+  const auto w = run_beadpack(whole_args);
+  INFO(w.err);
+  REQUIRE(w.exit_code == 0);
+
+  const auto stopped = dir / "stopped";
+  const auto r = interrupt_after_checkpoint(args, stopped, capture);
+  REQUIRE(r.exit_code == 130);
+  REQUIRE(names_in(stopped) == std::set<std::string>{"checkpoint.bin"});
+  // The checkpoint holds the start's state: --from is not given again.
+  const auto resumed = run_beadpack({"run", "--resume", stopped.string(), "--quiet"});
+  INFO(resumed.err);
+  REQUIRE(resumed.exit_code == 0);
+  for (const char* name : {"packing.csv", "packing.dump", "packing.vtk"}) {
+    INFO(name);
+    CHECK(read_text(stopped / name) == read_text(whole / name));
+  }
+  CHECK(names_in(stopped) == names_in(whole));
+}
+
+TEST_CASE("a sweep interrupted in a run continues that run from its checkpoint with --resume",
+          "[cli][interrupt][resume][sweep]") {
+  TempDir dir;
+  TempDir capture;
+  // Two seeds of scene_args' dem run (about two CPU seconds each), one after the other.
+  write_text(dir / "sweep.toml", "scene = \"" + quick + R"("
+methods = ["dem"]
+seeds = 2
+set = ["composition.count=300", "container.diameter=0.01", "dem.dt_factor=0.1",
+       "dem.settle_speed=5e-3"]
+metrics = ["packing_fraction.global", "run.steps"]
+[[parameter]]
+key = "material.friction"
+values = [0.3]
+)");
+  const std::string sweep = (dir / "sweep.toml").string();
+  const auto whole = dir / "whole";
+  const auto w =
+      run_beadpack({"sweep", sweep, "--out", whole.string(), "--threads", "1", "--quiet"});
+  INFO(w.err);
+  REQUIRE(w.exit_code == 0);
+
+  // Stopped 0.3 s after the first run's folder is whole: the second run is then packing.
+  const auto stopped = dir / "stopped";
+  const auto runs = stopped / "point-0" / "dem";
+  const auto r =
+      run_beadpack_with({"sweep", sweep, "--out", stopped.string(), "--threads", "1", "--quiet"},
+                        {SIGINT, std::chrono::milliseconds(300), std::nullopt,
+                         std::pair{runs, std::string("seed-1")}},
+                        capture);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 130);
+  const auto checkpoint = runs / "seed-2" / "checkpoint.bin";
+  CHECK(r.err == "beadpack: interrupted; checkpoint written to " + checkpoint.string() +
+                     "; continue with: beadpack sweep " + sweep + " --out " + stopped.string() +
+                     " --resume\n");
+  REQUIRE(names_in(runs / "seed-2") == std::set<std::string>{"checkpoint.bin"});
+
+  const auto again =
+      run_beadpack({"sweep", sweep, "--out", stopped.string(), "--threads", "1", "--resume"});
+  INFO(again.err);
+  REQUIRE(again.exit_code == 0);
+  CHECK_THAT(again.err, Contains("seed-1 (seed") && Contains("reused from"));
+  CHECK_THAT(again.err, Contains("continuing from " + checkpoint.string()));
+  // The continued run is the uninterrupted sweep's, bit for bit (its steps too), and the
+  // finished run keeps no checkpoint.
+  for (const char* seed : {"seed-1", "seed-2"}) {
+    for (const char* name : {"packing.csv", "packing.dump", "packing.vtk"}) {
+      INFO(seed << "/" << name);
+      CHECK(read_text(runs / seed / name) == read_text(whole / "point-0" / "dem" / seed / name));
+    }
+    CHECK(names_in(runs / seed) == names_in(whole / "point-0" / "dem" / seed));
+  }
+  CHECK(read_text(stopped / "sweep.csv") == read_text(whole / "sweep.csv"));
 }
