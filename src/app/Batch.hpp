@@ -46,7 +46,7 @@ struct BatchJob {
   /// dir/checkpoint.bin (app/RunCheckpoints.hpp), and the interrupt message names this
   /// command to continue; a job with `resume` then continues from that checkpoint when it is
   /// this very run's (method, seed, scene and build), bit for bit as if never stopped.
-  std::string resume_command;
+  std::string resume_command = {};
 };
 
 /// What became of one job.
