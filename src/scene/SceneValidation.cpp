@@ -63,6 +63,12 @@ void check_distribution(const SizeDistribution& d, const std::string& key) {
   }
   if (d.kind == Kind::Normal) {
     check(d.mean, key + ".mean", rules::bead_diameter);
+    // No spread at all is one size: say which table gives it.
+    if (d.sd == 0.0)
+      throw SceneError(key + ".sd",
+                       "= 0: a normal distribution needs sd > 0; for beads of one "
+                       "size write { distribution = \"fixed\", value = " +
+                           format_value(d.mean) + " }");
     check(d.sd, key + ".sd", rules::positive);
   }
   check(d.min, key + ".min", rules::bead_diameter);

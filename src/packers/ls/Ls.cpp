@@ -453,6 +453,11 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress,
     next_sort = engine->packing_fraction() + resort_step;
   }
   const std::size_t n = order.size();
+  // The events a run takes, for its ETA: about 2,150 a sphere at ls.growth_rate 0.01, rising
+  // as rate^-0.935 (fit to the speed-ls sweep's runs, rates 0.003-0.1, 4,500 spheres:
+  // 260, 777, 2,153 and 6,882 events a sphere). An estimate: past it no ETA is shown.
+  const double expected_events =
+      2150.0 * std::pow(0.01 / scene.ls.growth_rate, 0.935) * static_cast<double>(n);
   auto last_report = t0;
   LsStop stop = LsStop::EventLimit;
   for (;;) {
@@ -481,6 +486,8 @@ RunResult run_ls(const Scene& scene, std::uint64_t seed, Progress& progress,
       ps.unit = "events";
       ps.rate = ps.done / std::max(wall, 1e-9);
       ps.rate_unit = "events/s";
+      if (ps.done < expected_events && ps.rate > 0.0)
+        ps.eta_s = (expected_events - ps.done) / ps.rate;
       progress.update(ps);
     }
   }

@@ -224,6 +224,15 @@ std::vector<std::string> scene_args(const std::string& method) {
   // in a 10 mm vessel in about two at a coarser step (0.1 of the shortest contact, within the
   // stable limit) and a looser settle speed.
   if (method == "ls") return {"run", quick, "--method", "ls", "--seed", "3"};
+  // deposition places a sphere in tens of microseconds: 20,000 of them last long enough for
+  // the first checkpoint to appear.
+  if (method == "deposition")
+    return {"run",      quick,
+            "--method", "deposition",
+            "--seed",   "3",
+            "--set",    "container.diameter=0.08",
+            "--set",    "container.height=0.2",
+            "--set",    "composition.count=20000"};
   return {"run",      quick,
           "--method", method,
           "--seed",   "3",
@@ -237,7 +246,7 @@ std::vector<std::string> scene_args(const std::string& method) {
 
 TEST_CASE("a run interrupted and resumed writes the packing of a run never stopped, byte for byte",
           "[cli][interrupt][resume]") {
-  for (const std::string method : {"dem", "ls"}) {
+  for (const std::string method : {"dem", "deposition", "ls"}) {
     DYNAMIC_SECTION(method) {
       TempDir dir;
       TempDir capture;

@@ -208,3 +208,22 @@ TEST_CASE("dem hard case: with allow_unstable a run that blows up stops naming t
                             Contains("above the stable limit"));
   }
 }
+
+TEST_CASE("dem hard case: zero size spread", "[dem][slow][hard]") {
+  // One size is the fixed distribution: every bead the same, a bed that packs soundly. A
+  // normal distribution of sd 0 is refused with the table that gives one size.
+  test::MonoScene m;
+  m.count = 40;
+  const Scene scene = m.scene();
+  const RunResult result = test::run_quietly(Method::Dem, scene);
+  test::require_sound(result, scene, test::soft_overlap_rel);
+  for (const double r : result.packing.r) REQUIRE(r == 0.5 * m.d);
+  std::string text = m.text();
+  const std::string fixed = "diameter = { distribution = \"fixed\", value = 0.002 }";
+  REQUIRE(text.find(fixed) != std::string::npos);
+  text.replace(text.find(fixed), fixed.size(),
+               "diameter = { distribution = \"normal\", mean = 2e-3, sd = 0.0, min = 1.9e-3, "
+               "max = 2.1e-3 }");
+  REQUIRE_THROWS_WITH(parse_scene(text, "hard.toml"),
+                      Contains("sd") && Contains("distribution = \"fixed\", value = 0.002"));
+}
