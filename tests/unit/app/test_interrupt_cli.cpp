@@ -242,6 +242,34 @@ std::vector<std::string> scene_args(const std::string& method) {
           "--set",    "dem.settle_speed=5e-3"};
 }
 
+// Runs `args` whole into dir/whole, then again into dir/stopped, interrupted by SIGINT once
+// its first checkpoint is on disk, and resumed there with `run --resume` (SCENE, --method,
+// --seed and any --from come from the checkpoint): the files must be the whole run's, byte
+// for byte, and a finished run keeps no checkpoint.
+void require_resume_gives_the_whole_run(const std::vector<std::string>& args, const TempDir& dir,
+                                        const TempDir& capture) {
+  const auto whole = dir / "whole";
+  const auto stopped = dir / "stopped";
+  std::vector<std::string> whole_args = args;
+  whole_args.insert(whole_args.end(), {"--out", whole.string(), "--quiet"});
+  const auto w = run_beadpack(whole_args);
+  INFO(w.err);
+  REQUIRE(w.exit_code == 0);
+
+  const auto r = interrupt_after_checkpoint(args, stopped, capture);
+  REQUIRE(r.exit_code == 130);
+  CHECK_THAT(r.err, Contains("checkpoint written to " + (stopped / "checkpoint.bin").string()));
+  REQUIRE(names_in(stopped) == std::set<std::string>{"checkpoint.bin"});
+  const auto resumed = run_beadpack({"run", "--resume", stopped.string(), "--quiet"});
+  INFO(resumed.err);
+  REQUIRE(resumed.exit_code == 0);
+  for (const char* name : {"packing.csv", "packing.dump", "packing.vtk"}) {
+    INFO(name);
+    CHECK(read_text(stopped / name) == read_text(whole / name));
+  }
+  CHECK(names_in(stopped) == names_in(whole));
+}
+
 }  // namespace
 
 TEST_CASE("a run interrupted and resumed writes the packing of a run never stopped, byte for byte",
@@ -250,27 +278,7 @@ TEST_CASE("a run interrupted and resumed writes the packing of a run never stopp
     DYNAMIC_SECTION(method) {
       TempDir dir;
       TempDir capture;
-      const auto whole = dir / "whole";
-      const auto stopped = dir / "stopped";
-      std::vector<std::string> args = scene_args(method);
-      args.insert(args.end(), {"--out", whole.string(), "--quiet"});
-      REQUIRE(run_beadpack(args).exit_code == 0);
-
-      const auto r = interrupt_after_checkpoint(scene_args(method), stopped, capture);
-      REQUIRE(r.exit_code == 130);
-      CHECK_THAT(r.err, Contains("checkpoint written to " + (stopped / "checkpoint.bin").string()));
-      REQUIRE(names_in(stopped) == std::set<std::string>{"checkpoint.bin"});
-
-      // SCENE, --method and --seed come from the checkpoint.
-      const auto resumed = run_beadpack({"run", "--resume", stopped.string(), "--quiet"});
-      INFO(resumed.err);
-      REQUIRE(resumed.exit_code == 0);
-      for (const char* name : {"packing.csv", "packing.dump", "packing.vtk"}) {
-        INFO(name);
-        CHECK(read_text(stopped / name) == read_text(whole / name));
-      }
-      // A finished run keeps no checkpoint.
-      CHECK(names_in(stopped) == names_in(whole));
+      require_resume_gives_the_whole_run(scene_args(method), dir, capture);
     }
   }
 }
@@ -362,26 +370,8 @@ TEST_CASE("an ls run started --from a packing, interrupted and resumed, is byte 
 
   const std::vector<std::string> args{"run",    quick, "--method", "ls",
                                       "--seed", "2",   "--from",   start.string()};
-  const auto whole = dir / "whole";
-  std::vector<std::string> whole_args = args;
-  whole_args.insert(whole_args.end(), {"--out", whole.string(), "--quiet"});
-  const auto w = run_beadpack(whole_args);
-  INFO(w.err);
-  REQUIRE(w.exit_code == 0);
-
-  const auto stopped = dir / "stopped";
-  const auto r = interrupt_after_checkpoint(args, stopped, capture);
-  REQUIRE(r.exit_code == 130);
-  REQUIRE(names_in(stopped) == std::set<std::string>{"checkpoint.bin"});
-  // The checkpoint holds the start's state: --from is not given again.
-  const auto resumed = run_beadpack({"run", "--resume", stopped.string(), "--quiet"});
-  INFO(resumed.err);
-  REQUIRE(resumed.exit_code == 0);
-  for (const char* name : {"packing.csv", "packing.dump", "packing.vtk"}) {
-    INFO(name);
-    CHECK(read_text(stopped / name) == read_text(whole / name));
-  }
-  CHECK(names_in(stopped) == names_in(whole));
+  // The checkpoint holds the start's state: --from is not given again on resume.
+  require_resume_gives_the_whole_run(args, dir, capture);
 }
 
 TEST_CASE("a sweep interrupted in a run continues that run from its checkpoint with --resume",
