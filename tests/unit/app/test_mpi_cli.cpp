@@ -27,10 +27,16 @@ namespace {
 // `beadpack ARGS` under `mpiexec -n 2`; its exit status (as std::system gives it) and output.
 std::pair<int, std::string> run_on_two_ranks(const std::string& args, const TempDir& dir) {
   // OpenMPI refuses root unless told; --oversubscribe: the test machine may have fewer cores.
-  const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 '" +
-                          std::string(BEADPACK_MPIEXEC) + "' -n 2 --oversubscribe '" +
-                          std::string(BEADPACK_BINARY) + "' " + args + " > '" +
-                          (dir / "mpi.log").string() + "' 2>&1";
+  // Under ./scripts/test --sanitize the ranks check no leaks: OpenMPI's MPI_Finalize leaves
+  // its tables allocated in plugins it has unloaded, which LeakSanitizer cannot name (so no
+  // suppression can match them). Every other test checks beadpack's own code for leaks.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string no_leak_check =
+      "ASAN_OPTIONS='" + std::string(asan ? asan : "") + (asan ? ":" : "") + "detect_leaks=0' ";
+  const std::string cmd =
+      no_leak_check + "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 '" +
+      std::string(BEADPACK_MPIEXEC) + "' -n 2 --oversubscribe '" + std::string(BEADPACK_BINARY) +
+      "' " + args + " > '" + (dir / "mpi.log").string() + "' 2>&1";
   const int status = std::system(cmd.c_str());
   return {status, read_text(dir / "mpi.log")};
 }
