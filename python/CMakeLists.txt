@@ -75,6 +75,17 @@ set_target_properties(python_module PROPERTIES OUTPUT_NAME beadpack
 if(BEADPACK_TESTS)
   add_test(NAME python_module
     COMMAND ${Python3_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/tests -v)
-  set_tests_properties(python_module PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT
+  set(beadpack_python_test_env
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;BEADPACK_BIN=$<TARGET_FILE:beadpack>;BEADPACK_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMP_WAIT_POLICY=PASSIVE")
+  # Under ./scripts/test --sanitize the module is instrumented and the interpreter is not: the
+  # ASan runtime must be loaded first (LD_PRELOAD), and leaks are not checked, since CPython
+  # frees little of what it holds at exit (the CLI's own tests check beadpack's leaks).
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+      OUTPUT_VARIABLE beadpack_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND beadpack_python_test_env "LD_PRELOAD=${beadpack_libasan}"
+      "ASAN_OPTIONS=detect_leaks=0")
+  endif()
+  set_tests_properties(python_module PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT
+    "${beadpack_python_test_env}")
 endif()
