@@ -81,9 +81,13 @@ if(BEADPACK_TESTS)
   # ASan runtime must be loaded first (LD_PRELOAD), and leaks are not checked, since CPython
   # frees little of what it holds at exit (the CLI's own tests check beadpack's leaks).
   if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+    # libstdc++ with it: ASan's __cxa_throw interceptor needs the real one at start-up, and
+    # the interpreter does not link libstdc++.
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
       OUTPUT_VARIABLE beadpack_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
-    list(APPEND beadpack_python_test_env "LD_PRELOAD=${beadpack_libasan}"
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+      OUTPUT_VARIABLE beadpack_libstdcxx OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND beadpack_python_test_env "LD_PRELOAD=${beadpack_libasan}:${beadpack_libstdcxx}"
       "ASAN_OPTIONS=detect_leaks=0")
   endif()
   set_tests_properties(python_module PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT
