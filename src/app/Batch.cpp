@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -300,6 +301,22 @@ nlohmann::json summary_json(const stats::Summary& s) {
 nlohmann::json p_json(const std::optional<double>& p) {
   if (!p) return nullptr;
   return *p;
+}
+
+std::vector<Method> parse_methods(const std::string& list) {
+  std::vector<Method> methods;
+  std::set<std::string> seen;
+  std::stringstream ss(list);
+  for (std::string name; std::getline(ss, name, ',');) {
+    if (name.empty()) continue;
+    if (!seen.insert(name).second)
+      throw InputError("--methods " + list + ": '" + name + "' is listed twice");
+    methods.push_back(parse_method(name));
+  }
+  if (methods.empty())
+    throw InputError("--methods '" + list + "': name at least one of " +
+                     names_of(beadpack::methods));
+  return methods;
 }
 
 }  // namespace beadpack::app

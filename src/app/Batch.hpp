@@ -80,6 +80,10 @@ unsigned batch_threads(std::size_t jobs, unsigned limit);
 std::vector<BatchOutcome> run_batch(const std::vector<BatchJob>& jobs, unsigned threads, bool quiet,
                                     unsigned cores = 0);
 
+/// A comma-separated list of method names (compare's and sweep's --methods): each known and
+/// listed once, at least one, in the order given (InputError naming the list otherwise).
+std::vector<Method> parse_methods(const std::string& list);
+
 /// compare's and sweep's --out, made ready before the first run: a folder that already holds
 /// anything is refused (its stale run folders would be counted by regress later), unless
 /// `overwrite`, which first removes the entries an earlier run of the command wrote there

@@ -11,7 +11,6 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -43,22 +42,6 @@ struct CompareArgs {
   bool quiet = false;
   bool overwrite = false;
 };
-
-std::vector<Method> parse_methods(const std::string& list) {
-  std::vector<Method> methods;
-  std::set<std::string> seen;
-  std::stringstream ss(list);
-  for (std::string name; std::getline(ss, name, ',');) {
-    if (name.empty()) continue;
-    if (!seen.insert(name).second)
-      throw InputError("--methods " + list + ": '" + name + "' is listed twice");
-    methods.push_back(parse_method(name));
-  }
-  if (methods.empty())
-    throw InputError("--methods '" + list + "': name at least one of " +
-                     names_of(beadpack::methods));
-  return methods;
-}
 
 // The record a rank leaves of its runs that did not finish (a finished run's folder says the
 // rest): rank 0 reads every rank's once all are done.

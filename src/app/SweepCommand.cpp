@@ -130,20 +130,16 @@ int sweep_command(const SweepArgs& args) {
       throw InputError("--methods " + args.methods +
                        ": not with --shard or merge (every shard must run the file's methods)");
     std::vector<std::string> chosen;
-    std::stringstream list(args.methods);
-    for (std::string name; std::getline(list, name, ',');) {
-      if (name.empty()) continue;
+    for (const Method m : parse_methods(args.methods)) {
+      const std::string name(method_name(m));
       if (std::find(sweep.methods.begin(), sweep.methods.end(), name) == sweep.methods.end()) {
         std::string listed;
-        for (const auto& m : sweep.methods) listed += (listed.empty() ? "" : ", ") + m;
+        for (const auto& known : sweep.methods) listed += (listed.empty() ? "" : ", ") + known;
         throw InputError("--methods " + args.methods + ": '" + name + "' is not one of " +
                          args.sweep + "'s methods (" + listed + ")");
       }
-      if (std::find(chosen.begin(), chosen.end(), name) != chosen.end())
-        throw InputError("--methods " + args.methods + ": '" + name + "' is listed twice");
       chosen.push_back(name);
     }
-    if (chosen.empty()) throw InputError("--methods '" + args.methods + "': name at least one");
     sweep.methods = chosen;
   }
   check_metric_names(sweep, args.sweep);
