@@ -20,6 +20,7 @@
 #include "app/TerminalProgress.hpp"
 #include "core/Errors.hpp"
 #include "io/AtomicFile.hpp"
+#include "neighbors/NeighborList.hpp"
 #include "packers/dem/Dem.hpp"
 #include "packers/dem/DemModel.hpp"
 #include "packers/dem/DemSolver.hpp"
@@ -95,6 +96,19 @@ double kernel_cost(const Scene& scene, const Packing& bed, double dt, const Vari
   return t.cpu_s() / (static_cast<double>(steps) * static_cast<double>(bed.size()));
 }
 
+// CPU seconds per sphere of one neighbor-list build of the settled bed at the run's skin: the
+// price of each rebuild the pour triggers (a binary pour rebuilds every ~20 steps while its
+// beads fall).
+double neighbor_build_cost(const Scene& scene, const Packing& bed, int builds) {
+  const double skin = scene.dem.skin * 2.0 * bed.min_radius();
+  NeighborBuilder builder(Domain::of(scene.container), bed.min_radius(), bed.max_radius(), skin);
+  NeighborList list;
+  builder.build(bed.x, bed.r, NeighborList::Kind::Half, list);  // warm: memory grown once
+  const Timer t;
+  for (int b = 0; b < builds; ++b) builder.build(bed.x, bed.r, NeighborList::Kind::Half, list);
+  return t.cpu_s() / (static_cast<double>(builds) * static_cast<double>(bed.size()));
+}
+
 }  // namespace
 
 int bench_dem(const BenchOptions& options) {
@@ -160,6 +174,17 @@ int bench_dem(const BenchOptions& options) {
                 << cost / base << " of the first\n";
       kernels[v.name] = {{"ns_per_particle_step_cpu", cost * 1e9}, {"relative", cost / base}};
     }
+    // The builds of the pour at this cost, as a share of the run's CPU time (the pour's beads
+    // are spread higher than the settled bed's, so this is an estimate).
+    const int builds = options.quick ? 20 : 50;
+    const double build_cost = neighbor_build_cost(scene, r.packing, builds);
+    const auto rebuilds = std::get<std::int64_t>(*r.info.find("neighbor_rebuilds"));
+    const double build_share =
+        build_cost * static_cast<double>(r.packing.size()) * static_cast<double>(rebuilds) / cpu;
+    std::cout << "    neighbor-list build of the settled bed " << std::setprecision(1)
+              << build_cost * 1e9 << " ns/sphere (cpu); " << rebuilds
+              << " rebuilds in the pour, about " << std::setprecision(0) << 100.0 * build_share
+              << " % of its cpu\n";
     out.push_back({{"scene", scene.name},
                    {"threads", options.threads},
                    {"beads", r.packing.size()},
@@ -171,7 +196,10 @@ int bench_dem(const BenchOptions& options) {
                    {"particle_steps_per_s_wall", rate_wall},
                    {"particle_steps_per_s_cpu", rate_cpu},
                    {"packing_fraction", r.info.packing_fraction},
-                   {"kernel", kernels}});
+                   {"kernel", kernels},
+                   {"neighbor_build_ns_per_sphere_cpu", build_cost * 1e9},
+                   {"neighbor_rebuilds", rebuilds},
+                   {"neighbor_build_share_of_cpu", build_share}});
   }
   if (!options.out.empty()) write_file_atomic(options.out, out.dump(2) + "\n");
   return 0;

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include "neighbors/CellGrid.hpp"
 
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -106,6 +107,47 @@ void CellGrid::insert(std::uint32_t id, const Vec3& x, double radius) {
   m_level_of[id] = static_cast<std::uint8_t>(level);
   ++g.population;
   ++m_count;
+}
+
+void CellGrid::bin(std::span<const Vec3> x, std::span<const double> r) {
+  const std::size_t n = x.size();
+  if (r.size() != n) throw std::invalid_argument("CellGrid::bin: x and r differ in length");
+  if (n > std::numeric_limits<std::uint32_t>::max())
+    throw std::invalid_argument("CellGrid::bin: more spheres than 32-bit ids");
+  clear();
+  m_bin_level.resize(n);
+  m_bin_cell.resize(n);
+  for (Level& g : m_levels) {
+    g.bin_start.assign(g.head.size() + 1, 0);
+    g.bin_population = 0;
+  }
+  // Count per cell (into start[c + 1]), then prefix sums over the levels in turn.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!x[i].allFinite()) throw std::invalid_argument("CellGrid::bin: position is not finite");
+    const std::size_t level = level_of(r[i]);
+    Level& g = m_levels[level];
+    const std::size_t cell = cell_of(g, x[i]);
+    m_bin_level[i] = static_cast<std::uint8_t>(level);
+    m_bin_cell[i] = static_cast<std::uint32_t>(cell);
+    ++g.bin_start[cell + 1];
+    ++g.bin_population;
+  }
+  std::uint32_t base = 0;
+  for (Level& g : m_levels) {
+    g.bin_start[0] = base;
+    for (std::size_t c = 0; c + 1 < g.bin_start.size(); ++c) g.bin_start[c + 1] += g.bin_start[c];
+    base = g.bin_start.back();
+    g.bin_cursor.assign(g.bin_start.begin(), g.bin_start.end() - 1);
+  }
+  m_slot_id.resize(n);
+  m_slot_x.resize(n);
+  m_slot_r.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t slot = m_levels[m_bin_level[i]].bin_cursor[m_bin_cell[i]]++;
+    m_slot_id[slot] = static_cast<std::uint32_t>(i);
+    m_slot_x[slot] = x[i];
+    m_slot_r[slot] = r[i];
+  }
 }
 
 CellGrid::Contents CellGrid::contents() const {

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "neighbors/Domain.hpp"
@@ -63,10 +64,88 @@ class CellGrid {
   template <class Visit>
   void for_each_candidate(const Vec3& x, double radius, double reach, Visit&& visit,
                           bool larger_only = false) const {
+    for_each_row(x, radius, reach, larger_only, /*binned=*/false,
+                 [&](std::size_t level, std::size_t row, int from, int to, bool all) {
+                   const Level& g = m_levels[level];
+                   for (int i = from; i <= to; ++i) {
+                     const int ci = all ? i : wrap(i, g.n[0], 0);
+                     for (std::int32_t id = g.head[row + static_cast<std::size_t>(ci)]; id >= 0;
+                          id = m_next[static_cast<std::size_t>(id)]) {
+                       visit(static_cast<std::uint32_t>(id));
+                     }
+                   }
+                 });
+  }
+
+  /// Bulk mode, for neighbor lists: bins all spheres at once by a counting sort, so that each
+  /// cell's spheres, with copies of their centres and radii, lie next to each other in
+  /// memory, and a row of cells is one run of slots. A query then streams through arrays
+  /// instead of chasing one link per sphere (the linked cells cost a cache miss per
+  /// candidate; the neighbor-list build was a third of a binary pour's time). The bins are
+  /// apart from what insert() holds: bin() empties that, and the bins last until the next
+  /// bin(). Within a cell the slots keep the ids' order. invalid_argument when a position is
+  /// not finite or x and r differ in length.
+  void bin(std::span<const Vec3> x, std::span<const double> r);
+  /// The binned spheres, slot by slot (valid until the next bin()).
+  struct Slots {
+    const std::uint32_t* id;
+    const Vec3* x;
+    const double* r;
+  };
+  Slots slots() const { return {m_slot_id.data(), m_slot_x.data(), m_slot_r.data()}; }
+  std::size_t slot_count() const { return m_slot_id.size(); }
+  /// The level each slot's sphere is binned in: slots [level_begin(l), level_begin(l + 1)).
+  std::size_t level_begin(std::size_t level) const {
+    return level < m_levels.size() && !m_levels[level].bin_start.empty()
+               ? m_levels[level].bin_start.front()
+               : m_slot_id.size();
+  }
+
+  /// The binned counterpart of for_each_candidate: calls `visit(level, begin, end)` for runs
+  /// of slots [begin, end) that hold every binned sphere j that may lie within
+  /// `radius + r_j + reach` of `x`.
+  template <class Visit>
+  void for_each_binned_run(const Vec3& x, double radius, double reach, Visit&& visit,
+                           bool larger_only = false) const {
+    for_each_row(x, radius, reach, larger_only, /*binned=*/true,
+                 [&](std::size_t level, std::size_t row, int from, int to, bool all) {
+                   const Level& g = m_levels[level];
+                   const std::uint32_t* start = g.bin_start.data() + row;
+                   const int n = g.n[0];
+                   // Consecutive cells of a row are consecutive slots: one run, or two where
+                   // a periodic row wraps past its last cell (`from` is within [0, n) then).
+                   if (all || to < n) {
+                     visit(level, start[from], start[to + 1]);
+                   } else {
+                     visit(level, start[from], start[n]);
+                     visit(level, start[0], start[to - n + 1]);
+                   }
+                 });
+  }
+
+ private:
+  struct Level {
+    double r_hi = 0.0;  ///< largest radius this level holds, m
+    std::array<double, 3> inverse_edge{};
+    std::array<int, 3> n{};
+    std::vector<std::int32_t> head;
+    std::size_t population = 0;
+    // Bulk mode: cell c's slots are [bin_start[c], bin_start[c + 1]), absolute slot indices.
+    std::vector<std::uint32_t> bin_start;
+    std::vector<std::uint32_t> bin_cursor;
+    std::size_t bin_population = 0;
+  };
+
+  // The cells a query can reach, level by level and row by row (a row: fixed y and z, cells
+  // along x from `from` to `to`, unwrapped; `all` when the row is the whole periodic axis):
+  // the one walk both query modes share. `row` is the flat index of the row's cell 0.
+  template <class RowVisit>
+  void for_each_row(const Vec3& x, double radius, double reach, bool larger_only, bool binned,
+                    RowVisit&& row_visit) const {
     const std::size_t last = larger_only ? level_of(radius) : m_levels.size() - 1;
     for (std::size_t level = 0; level <= last; ++level) {
       const Level& g = m_levels[level];
-      if (g.population == 0) continue;
+      if ((binned ? g.bin_population : g.population) == 0) continue;
       const double range = radius + g.r_hi + reach;
       std::array<int, 3> from{};
       std::array<int, 3> to{};
@@ -104,27 +183,11 @@ class CellGrid {
           const std::size_t row = (static_cast<std::size_t>(ck) * static_cast<std::size_t>(g.n[1]) +
                                    static_cast<std::size_t>(cj)) *
                                   static_cast<std::size_t>(g.n[0]);
-          for (int i = from[0]; i <= to[0]; ++i) {
-            const int ci = all[0] ? i : wrap(i, g.n[0], 0);
-            const std::size_t cell = row + static_cast<std::size_t>(ci);
-            for (std::int32_t id = g.head[cell]; id >= 0;
-                 id = m_next[static_cast<std::size_t>(id)]) {
-              visit(static_cast<std::uint32_t>(id));
-            }
-          }
+          row_visit(level, row, from[0], to[0], all[0]);
         }
       }
     }
   }
-
- private:
-  struct Level {
-    double r_hi = 0.0;  ///< largest radius this level holds, m
-    std::array<double, 3> inverse_edge{};
-    std::array<int, 3> n{};
-    std::vector<std::int32_t> head;
-    std::size_t population = 0;
-  };
 
   // Query ranges span less than one period here (wider ones take every cell), so one
   // compare-and-shift replaces a division.
@@ -142,6 +205,12 @@ class CellGrid {
   std::vector<std::uint32_t> m_cell_of;  // where each id was inserted, for remove
   std::vector<std::uint8_t> m_level_of;
   std::size_t m_count = 0;
+  // Bulk mode (bin): per sphere its level and cell, per slot the sphere's id, centre, radius.
+  std::vector<std::uint8_t> m_bin_level;
+  std::vector<std::uint32_t> m_bin_cell;
+  std::vector<std::uint32_t> m_slot_id;
+  std::vector<Vec3> m_slot_x;
+  std::vector<double> m_slot_r;
 };
 
 }  // namespace beadpack

@@ -15,38 +15,65 @@ void NeighborBuilder::build(std::span<const Vec3> x, std::span<const double> r,
   const std::size_t n = x.size();
   if (r.size() != n)
     throw std::invalid_argument("NeighborBuilder::build: x and r differ in length");
-  m_grid.clear();
-  for (std::size_t i = 0; i < n; ++i) m_grid.insert(static_cast<std::uint32_t>(i), x[i], r[i]);
+  m_grid.bin(x, r);
 
   // Each pair is found once, from its smaller sphere looking into levels of larger-or-equal
-  // spheres: a large sphere never scans the many small cells (no ratio³ cost).
-  m_pair_i.clear();
-  m_pair_j.clear();
+  // spheres: a large sphere never scans the many small cells (no ratio³ cost). Spheres are
+  // taken in slot order, so that consecutive queries read the same cells; the rows are
+  // sorted below, so the list does not depend on the order pairs are found in.
   const Domain& domain = m_grid.domain();
   const Vec3 inverse_length = domain.length().cwiseInverse();  // once, not per candidate
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t level_i = m_grid.level_of(r[i]);
-    const Vec3 xi = x[i];
-    const double ri = r[i];
-    m_grid.for_each_candidate(
-        xi, ri, m_skin,
-        [&](std::uint32_t j) {
-          if (j == i) return;
-          // Same level: both would find the pair, keep it from the lower index only.
-          if (m_grid.level_of(r[j]) == level_i && j < i) return;
-          const double reach = ri + r[j] + m_skin;
-          if (domain.minimum_image(x[j] - xi, inverse_length).squaredNorm() < reach * reach) {
-            m_pair_i.push_back(static_cast<std::uint32_t>(i));
-            m_pair_j.push_back(j);
-          }
-        },
-        /*larger_only=*/true);
+  const CellGrid::Slots slots = m_grid.slots();
+  const double skin = m_skin;
+  std::size_t pairs = 0;
+  const auto search = [&]<bool periodic>() {
+    for (std::size_t level_i = 0; level_i < m_grid.level_count(); ++level_i) {
+      const std::size_t end = m_grid.level_begin(level_i + 1);
+      for (std::size_t s = m_grid.level_begin(level_i); s < end; ++s) {
+        const std::uint32_t i = slots.id[s];
+        const Vec3 xi = slots.x[s];
+        const double ri = slots.r[s];
+        m_grid.for_each_binned_run(
+            xi, ri, skin,
+            [&](std::size_t level, std::uint32_t begin, std::uint32_t stop) {
+              // Room for every candidate of the run, so that each is written and counted
+              // only if kept: no branch to mispredict (half the candidates of a level are
+              // the pair seen from its other sphere, the distance test is a coin toss).
+              if (m_pair_i.size() < pairs + (stop - begin)) {
+                const std::size_t room =
+                    std::max<std::size_t>(2 * m_pair_i.size(), pairs + (stop - begin) + 4096);
+                m_pair_i.resize(room);
+                m_pair_j.resize(room);
+              }
+              std::uint32_t* pair_i = m_pair_i.data();
+              std::uint32_t* pair_j = m_pair_j.data();
+              // Same level: both would find the pair, keep it from the lower index only.
+              const bool same_level = level == level_i;
+              for (std::uint32_t t = begin; t < stop; ++t) {
+                const std::uint32_t j = slots.id[t];
+                const double reach = ri + slots.r[t] + skin;
+                const Vec3 d = slots.x[t] - xi;
+                const double d2 = periodic ? domain.minimum_image(d, inverse_length).squaredNorm()
+                                           : d.squaredNorm();
+                const bool keep = (d2 < reach * reach) & (!same_level | (j > i));
+                pair_i[pairs] = i;
+                pair_j[pairs] = j;
+                pairs += keep ? 1 : 0;
+              }
+            },
+            /*larger_only=*/true);
+      }
+    }
+  };
+  if (domain.periodic[0] || domain.periodic[1] || domain.periodic[2]) {
+    search.template operator()<true>();
+  } else {
+    search.template operator()<false>();
   }
 
   // Counting sort into rows; then each row sorted, so the list is independent of cell order.
   out.kind = kind;
   out.offsets.assign(n + 1, 0);
-  const std::size_t pairs = m_pair_i.size();
   for (std::size_t p = 0; p < pairs; ++p) {
     const std::uint32_t a = std::min(m_pair_i[p], m_pair_j[p]);
     const std::uint32_t b = std::max(m_pair_i[p], m_pair_j[p]);

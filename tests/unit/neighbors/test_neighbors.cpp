@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <limits>
 #include <set>
 #include <stdexcept>
 #include <utility>
@@ -163,4 +164,66 @@ TEST_CASE("grid entries moved by remove and insert are found where they are now,
   const auto absent = static_cast<std::uint32_t>(std::find(present.begin(), present.end(), false) -
                                                  present.begin());
   REQUIRE_THROWS_AS(grid.remove(absent), std::logic_error);
+}
+
+TEST_CASE("binned runs hold every sphere within reach once, across wrapped and whole rows",
+          "[neighbors]") {
+  // x periodic and narrow (3 large cells: a query of a large sphere takes the whole row, a
+  // small one's row may wrap past the last cell into two runs), y periodic and wide, z closed
+  // with spheres outside it (kept in the edge cells).
+  Domain d;
+  d.lower = Vec3(0, 0, 0);
+  d.upper = Vec3(0.7, 2, 1);
+  d.periodic = {true, true, false};
+  CellGrid grid(d, 0.01, 0.1, 0.02);
+  Rng rng(21);
+  std::vector<Vec3> x;
+  std::vector<double> r;
+  random_spheres(rng, d, 900, 0.03, 0.1, 0.2, x, r);
+  x[0].z() = 1.05;
+  x[1].z() = -0.04;
+  // Grid state from insert() must not leak into the bins (bin empties it).
+  for (std::uint32_t i = 0; i < 50; ++i) grid.insert(i, x[i], r[i]);
+  grid.bin(x, r);
+  REQUIRE(grid.size() == 0);
+  REQUIRE(grid.slot_count() == x.size());
+  const CellGrid::Slots slots = grid.slots();
+  // Every sphere sits in exactly one slot, with its own centre and radius.
+  std::vector<int> seen(x.size(), 0);
+  for (std::size_t s = 0; s < grid.slot_count(); ++s) {
+    ++seen[slots.id[s]];
+    REQUIRE(slots.x[s] == x[slots.id[s]]);
+    REQUIRE(slots.r[s] == r[slots.id[s]]);
+  }
+  REQUIRE(std::all_of(seen.begin(), seen.end(), [](int c) { return c == 1; }));
+  bool whole_row = false;
+  bool two_runs = false;
+  for (int q = 0; q < 400; ++q) {
+    const Vec3 p(rng.uniform(0, 0.7), rng.uniform(0, 2), rng.uniform(-0.05, 1.05));
+    const double rp = rng.uniform(0.01, 0.2);
+    std::set<std::uint32_t> found;
+    grid.for_each_binned_run(p, rp, 0.02, [&](std::size_t level, std::uint32_t b, std::uint32_t e) {
+      REQUIRE(b <= e);
+      REQUIRE(b >= grid.level_begin(level));
+      REQUIRE(e <= grid.level_begin(level + 1));
+      for (std::uint32_t t = b; t < e; ++t) REQUIRE(found.insert(slots.id[t]).second);  // once
+    });
+    for (std::uint32_t j = 0; j < x.size(); ++j) {
+      if (d.minimum_image(x[j] - p).norm() < rp + r[j] + 0.02) REQUIRE(found.count(j) == 1);
+    }
+    // Which row cases this query surely met. Largest level: 3 cells of 0.233 on x, so a
+    // range of at least one cell each side takes the whole row. Level 2 (radii up to 0.025,
+    // cells 0.07, 10 of them; it holds the smallest spheres, 0.024-0.025): a range across
+    // x = 0 or 0.7 wraps into two runs.
+    whole_row = whole_row || rp + 0.1 + 0.02 >= 0.7 / 3.0;
+    const double range_small = rp + 0.025 + 0.02;
+    two_runs = two_runs || p.x() < range_small || p.x() + range_small >= 0.7;
+  }
+  REQUIRE(whole_row);
+  REQUIRE(two_runs);
+  std::vector<double> short_r(x.size() - 1, 0.05);
+  REQUIRE_THROWS_AS(grid.bin(x, short_r), std::invalid_argument);
+  auto bad = x;
+  bad[3].y() = std::numeric_limits<double>::quiet_NaN();
+  REQUIRE_THROWS_AS(grid.bin(bad, r), std::invalid_argument);
 }
