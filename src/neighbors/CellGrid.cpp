@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include "neighbors/CellGrid.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 #include <utility>
@@ -120,6 +121,7 @@ void CellGrid::bin(std::span<const Vec3> x, std::span<const double> r) {
   for (Level& g : m_levels) {
     g.bin_start.assign(g.head.size() + 1, 0);
     g.bin_population = 0;
+    g.bin_r_max = 0.0;
   }
   // Count per cell (into start[c + 1]), then prefix sums over the levels in turn.
   for (std::size_t i = 0; i < n; ++i) {
@@ -131,6 +133,7 @@ void CellGrid::bin(std::span<const Vec3> x, std::span<const double> r) {
     m_bin_cell[i] = static_cast<std::uint32_t>(cell);
     ++g.bin_start[cell + 1];
     ++g.bin_population;
+    g.bin_r_max = std::max(g.bin_r_max, r[i]);
   }
   std::uint32_t base = 0;
   for (Level& g : m_levels) {

@@ -83,8 +83,9 @@ class CellGrid {
   /// instead of chasing one link per sphere (the linked cells cost a cache miss per
   /// candidate; the neighbor-list build was a third of a binary pour's time). The bins are
   /// apart from what insert() holds: bin() empties that, and the bins last until the next
-  /// bin(). Within a cell the slots keep the ids' order. invalid_argument when a position is
-  /// not finite or x and r differ in length.
+  /// bin(). Within a cell the slots keep the ids' order. Binned queries reach as far as each
+  /// level's largest binned radius needs, so a radius above `r_max` is found without extra
+  /// reach. invalid_argument when a position is not finite or x and r differ in length.
   void bin(std::span<const Vec3> x, std::span<const double> r);
   /// The binned spheres, slot by slot (valid until the next bin()).
   struct Slots {
@@ -134,6 +135,7 @@ class CellGrid {
     std::vector<std::uint32_t> bin_start;
     std::vector<std::uint32_t> bin_cursor;
     std::size_t bin_population = 0;
+    double bin_r_max = 0.0;  ///< largest radius binned here, m
   };
 
   // The cells a query can reach, level by level and row by row (a row: fixed y and z, cells
@@ -146,7 +148,8 @@ class CellGrid {
     for (std::size_t level = 0; level <= last; ++level) {
       const Level& g = m_levels[level];
       if ((binned ? g.bin_population : g.population) == 0) continue;
-      const double range = radius + g.r_hi + reach;
+      // The bins know their largest radius; the linked cells only their level's bound.
+      const double range = radius + (binned ? g.bin_r_max : g.r_hi) + reach;
       std::array<int, 3> from{};
       std::array<int, 3> to{};
       bool all[3] = {false, false, false};

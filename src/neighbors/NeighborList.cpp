@@ -36,9 +36,13 @@ void NeighborBuilder::build(std::span<const Vec3> x, std::span<const double> r,
         m_grid.for_each_binned_run(
             xi, ri, skin,
             [&](std::size_t level, std::uint32_t begin, std::uint32_t stop) {
+              // Same level: the two spheres of a pair within reach find each other (each
+              // one's range, r_self + the level's largest radius + skin, covers the pair's
+              // reach), so the pair is kept from the lower slot only: the runs start past s.
+              if (level == level_i) begin = std::max(begin, static_cast<std::uint32_t>(s + 1));
+              if (begin >= stop) return;
               // Room for every candidate of the run, so that each is written and counted
-              // only if kept: no branch to mispredict (half the candidates of a level are
-              // the pair seen from its other sphere, the distance test is a coin toss).
+              // only if kept: no branch to mispredict (the distance test is a coin toss).
               if (m_pair_i.size() < pairs + (stop - begin)) {
                 const std::size_t room =
                     std::max<std::size_t>(2 * m_pair_i.size(), pairs + (stop - begin) + 4096);
@@ -47,18 +51,14 @@ void NeighborBuilder::build(std::span<const Vec3> x, std::span<const double> r,
               }
               std::uint32_t* pair_i = m_pair_i.data();
               std::uint32_t* pair_j = m_pair_j.data();
-              // Same level: both would find the pair, keep it from the lower index only.
-              const bool same_level = level == level_i;
               for (std::uint32_t t = begin; t < stop; ++t) {
-                const std::uint32_t j = slots.id[t];
                 const double reach = ri + slots.r[t] + skin;
                 const Vec3 d = slots.x[t] - xi;
                 const double d2 = periodic ? domain.minimum_image(d, inverse_length).squaredNorm()
                                            : d.squaredNorm();
-                const bool keep = (d2 < reach * reach) & (!same_level | (j > i));
                 pair_i[pairs] = i;
-                pair_j[pairs] = j;
-                pairs += keep ? 1 : 0;
+                pair_j[pairs] = slots.id[t];
+                pairs += d2 < reach * reach ? 1 : 0;
               }
             },
             /*larger_only=*/true);
