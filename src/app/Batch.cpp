@@ -81,9 +81,15 @@ std::optional<BatchOutcome> finished_run(const BatchJob& job) {
   const auto same = [&](const char* key, const nlohmann::json& value) {
     return run->contains(key) && (*run)[key] == value;
   };
+  const auto build_accepted = [&] {
+    if (same("revision", std::string(git_revision()))) return true;
+    for (const auto& other : job.reuse_builds)
+      if (same("revision", other)) return true;
+    return false;
+  };
   if (!same("method", std::string(method_name(job.method))) || !same("seed", job.seed) ||
-      !same("revision", std::string(git_revision())) || !same("scene", scene_to_json(*job.scene)) ||
-      !run->contains("wall_s") || !(*run)["wall_s"].is_number())
+      !build_accepted() || !same("scene", scene_to_json(*job.scene)) || !run->contains("wall_s") ||
+      !(*run)["wall_s"].is_number())
     return std::nullopt;
   BatchOutcome out;
   out.metrics = run_metrics(*report, &*run);

@@ -50,6 +50,10 @@ struct BatchJob {
   /// With `resume_command`: also write the checkpoint every this many wall seconds (0: only
   /// on a signal), so that a run killed outright (SIGKILL, a lost machine) loses at most that.
   double checkpoint_every_s = 0.0;
+  /// With `resume`: finished runs made by these other builds (git revisions, as run.json
+  /// records them) are reused too: the user has checked (`cmp`) that they make the same
+  /// packings, so a long study can move to a faster build without redoing its finished runs.
+  std::vector<std::string> reuse_builds = {};
 };
 
 /// What became of one job.
@@ -62,10 +66,10 @@ struct BatchOutcome {
 };
 
 /// What a finished run left in `job.dir`, when it is this job's run: run.json (written last,
-/// so the folder is complete) names the same method, seed, build (git revision) and resolved
-/// scene, and report.json parses. Empty otherwise (no folder, an interrupted or another run),
-/// and the job runs again. A run is a pure function of those four, so a reused run's metrics
-/// are the ones running it again would give.
+/// so the folder is complete) names the same method, seed, build (git revision, or one of
+/// `job.reuse_builds`) and resolved scene, and report.json parses. Empty otherwise (no folder, an
+/// interrupted or another run), and the job runs again. A run is a pure function of those four, so
+/// a reused run's metrics are the ones running it again would give.
 std::optional<BatchOutcome> finished_run(const BatchJob& job);
 
 /// Worker threads for `jobs` runs: min(hardware_concurrency, jobs, `limit` when > 0), >= 1.

@@ -49,6 +49,7 @@ struct SweepArgs {
   std::string shard;              ///< "I/N" as given; empty: every run
   std::string methods;            ///< --methods: a subset of the file's methods; empty: all of them
   double checkpoint_every = 0.0;  ///< --checkpoint-every: wall seconds; 0: only on a signal
+  std::vector<std::string> reuse_builds;  ///< --reuse-build: other builds' finished runs to keep
   /// merge: the shard folders whose runs are gathered into `out` (no run is started).
   std::vector<std::string> merge_from;
 };
@@ -200,13 +201,16 @@ int sweep_command(const SweepArgs& args) {
 
   // A run stopped by SIGINT or SIGTERM leaves its checkpoint in its folder, and this command
   // continues it there (app/Batch.hpp).
-  const std::string resume =
+  std::string resume =
       "beadpack sweep " + args.sweep + (args.quick ? " --quick" : "") + " --out " + args.out +
       (args.methods.empty() ? "" : " --methods " + args.methods) +
       (args.shard.empty() ? "" : " --shard " + args.shard) +
       (args.checkpoint_every > 0.0 ? " --checkpoint-every " + format_value(args.checkpoint_every)
                                    : "") +
       " --resume";
+  std::string reuse_note;
+  for (const auto& other : args.reuse_builds) reuse_note += " --reuse-build " + other;
+  resume += reuse_note;
   set_interrupt_message("beadpack: interrupted; continue with: " + resume);
   std::vector<BatchJob> jobs;
   for (std::size_t p = 0; p < points.size(); ++p) {
@@ -220,7 +224,7 @@ int sweep_command(const SweepArgs& args) {
                         out / folder / name / ("seed-" + std::to_string(k + 1)),
                         p * methods.size() + m,
                         folder + " " + name + " seed-" + std::to_string(k + 1), args.resume, resume,
-                        args.checkpoint_every});
+                        args.checkpoint_every, args.reuse_builds});
       }
     }
   }
@@ -381,6 +385,8 @@ int sweep_command(const SweepArgs& args) {
   j["sweep_file"] = args.sweep;
   j["scene_file"] = sweep.scene.string();
   j["revision"] = std::string(git_revision());
+  // Finished runs of these builds were kept (--reuse-build); each run.json names its own.
+  if (!args.reuse_builds.empty()) j["reused_builds"] = args.reuse_builds;
   j["base_seed"] = sweep.seed;
   j["seeds"] = seeds;
   j["methods"] = sweep.methods;
@@ -603,10 +609,23 @@ void add_sweep_command(CLI::App& cli, Action& chosen) {
   cmd->add_option("--threads", args->threads, "Runs at once (default: one per core)")
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", args->quiet, "No progress on stderr");
-  cmd->add_flag("--resume", args->resume,
-                "Continue an interrupted sweep into the same --out: a run whose folder holds "
-                "this build's finished run of the same scene and seed is reused, not redone, "
-                "and one interrupted while it packed goes on from its checkpoint.bin");
+  auto* resume =
+      cmd->add_flag("--resume", args->resume,
+                    "Continue an interrupted sweep into the same --out: a run whose folder holds "
+                    "this build's finished run of the same scene and seed is reused, not redone, "
+                    "and one interrupted while it packed goes on from its checkpoint.bin");
+  cmd->add_option("--reuse-build", args->reuse_builds,
+                  "With --resume: also reuse finished runs made by this other build (its "
+                  "revision as run.json gives it; repeatable), once you have checked with cmp "
+                  "that it makes the same packings. Its checkpoints are not continued")
+      ->needs(resume)
+      ->check([](const std::string& rev) {
+        return rev.empty() || rev.find_first_of(" \t\n") != std::string::npos
+                   ? std::string(
+                         "a build's revision, as run.json's \"revision\" gives it "
+                         "(no spaces)")
+                   : std::string();
+      });
   cmd->add_option("--checkpoint-every", args->checkpoint_every,
                   "Also write each running run's checkpoint every SECONDS of wall time, so that "
                   "a sweep killed outright (SIGKILL, a lost machine) continues with --resume from "

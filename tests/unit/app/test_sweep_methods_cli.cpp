@@ -77,3 +77,52 @@ TEST_CASE("sweep --methods outside the file's methods, or with --shard, is refus
   CHECK(sharded.exit_code == 2);
   CHECK_THAT(sharded.err, Contains("not with --shard"));
 }
+
+TEST_CASE("sweep --resume redoes another build's finished run unless --reuse-build names it",
+          "[cli][sweep]") {
+  TempDir dir;
+  const auto sweep = dir / "s.toml";
+  write_text(sweep, sweep_text());
+  const auto out = dir / "study";
+  REQUIRE(run_beadpack({"sweep", sweep.string(), "--methods", "deposition", "--out", out.string(),
+                        "--quiet"})
+              .exit_code == 0);
+  // Make seed-1's run look like another build's, as a run of an older binary does.
+  const auto run_json = out / "point-0" / "deposition" / "seed-1" / "run.json";
+  const auto as_other_build = [&] {
+    nlohmann::json run = read_json(run_json);
+    run["revision"] = "0123456789ab";
+    write_text(run_json, run.dump(2) + "\n");
+  };
+  as_other_build();
+  const auto redo = run_beadpack(
+      {"sweep", sweep.string(), "--methods", "deposition", "--resume", "--out", out.string()});
+  INFO(redo.err);
+  REQUIRE(redo.exit_code == 0);
+  // Seed 1 ran again (its run.json is this build's once more), seed 2 was reused.
+  CHECK(read_json(run_json)["revision"] != "0123456789ab");
+  CHECK_THAT(redo.err, Contains("seed-2 (seed"));
+  CHECK_THAT(redo.err, Contains("finished earlier, reused"));
+  CHECK_FALSE(read_json(out / "sweep.json").contains("reused_builds"));
+
+  as_other_build();
+  const auto keep = run_beadpack({"sweep", sweep.string(), "--methods", "deposition", "--resume",
+                                  "--reuse-build", "0123456789ab", "--out", out.string()});
+  INFO(keep.err);
+  REQUIRE(keep.exit_code == 0);
+  // Both reused: the other build's run is kept as it is, and the summary names that build.
+  CHECK(read_json(run_json)["revision"] == "0123456789ab");
+  CHECK(keep.err.find("finished earlier, reused") != keep.err.rfind("finished earlier, reused"));
+  CHECK(read_json(out / "sweep.json")["reused_builds"] == nlohmann::json({"0123456789ab"}));
+
+  // Without --resume there is nothing to reuse; a revision with a space is not one.
+  const auto alone = run_beadpack({"sweep", sweep.string(), "--reuse-build", "0123456789ab",
+                                   "--out", (dir / "alone").string()});
+  CHECK(alone.exit_code == 2);
+  CHECK_THAT(alone.err, Contains("--resume"));
+  CHECK_FALSE(fs::exists(dir / "alone"));
+  const auto spaced = run_beadpack(
+      {"sweep", sweep.string(), "--resume", "--reuse-build", "01234 56789", "--out", out.string()});
+  CHECK(spaced.exit_code == 2);
+  CHECK_THAT(spaced.err, Contains("no spaces"));
+}
