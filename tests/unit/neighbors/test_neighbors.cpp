@@ -35,6 +35,14 @@ void random_spheres(Rng& rng, const Domain& d, std::size_t n, double r_small, do
     r.push_back(rng.uniform() < large_share ? r_large : r_small * rng.uniform(0.8, 1.0));
   }
 }
+// A domain from the origin to `upper`, periodic on x and y, closed on z.
+Domain periodic_xy(const Vec3& upper) {
+  Domain d;
+  d.lower = Vec3(0, 0, 0);
+  d.upper = upper;
+  d.periodic = {true, true, false};
+  return d;
+}
 }  // namespace
 
 TEST_CASE("neighbor lists equal brute force, closed and periodic, size ratio 10", "[neighbors]") {
@@ -121,10 +129,7 @@ TEST_CASE("grid entries moved by remove and insert are found where they are now,
   // The ls renewals move one neighborhood at a time (remove, then insert at its new
   // centre). After many moves — some by whole periods, which floor into a cell by rounding —
   // every query must find each sphere at its present position and never a removed one.
-  Domain d;
-  d.lower = Vec3(0, 0, 0);
-  d.upper = Vec3(2, 2, 2);
-  d.periodic = {true, true, false};
+  const Domain d = periodic_xy(Vec3(2, 2, 2));
   CellGrid grid(d, 0.02, 0.1, 0.0);
   Rng rng(8);
   std::vector<Vec3> x;
@@ -171,10 +176,7 @@ TEST_CASE("binned runs hold every sphere within reach once, across wrapped and w
   // x periodic and narrow (3 large cells: a query of a large sphere takes the whole row, a
   // small one's row may wrap past the last cell into two runs), y periodic and wide, z closed
   // with spheres outside it (kept in the edge cells).
-  Domain d;
-  d.lower = Vec3(0, 0, 0);
-  d.upper = Vec3(0.7, 2, 1);
-  d.periodic = {true, true, false};
+  const Domain d = periodic_xy(Vec3(0.7, 2, 1));
   CellGrid grid(d, 0.01, 0.1, 0.02);
   Rng rng(21);
   std::vector<Vec3> x;
