@@ -617,7 +617,8 @@ void add_sweep_command(CLI::App& cli, Action& chosen) {
   cmd->add_option("--reuse-build", args->reuse_builds,
                   "With --resume: also reuse finished runs made by this other build (its "
                   "revision as run.json gives it; repeatable), once you have checked with cmp "
-                  "that it makes the same packings. Its checkpoints are not continued")
+                  "that it makes the same packings. Its checkpoints are not continued. Not with "
+                  "--shard (merge would not know the other build)")
       ->needs(resume)
       ->check([](const std::string& rev) {
         return rev.empty() || rev.find_first_of(" \t\n") != std::string::npos
@@ -643,7 +644,8 @@ void add_sweep_command(CLI::App& cli, Action& chosen) {
   cmd->add_option("--shard", args->shard,
                   "Run only the I-th of N disjoint slices of the runs (I/N, e.g. 3/8: a batch "
                   "array's task); `beadpack merge` then writes the summaries")
-      ->excludes("--overwrite");
+      ->excludes("--overwrite")
+      ->excludes("--reuse-build");
   cmd->add_flag("--dry-run", args->dry_run,
                 "Validate every point's scene and print the plan (points, runs, beads); run "
                 "nothing, write nothing");

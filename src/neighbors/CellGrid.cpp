@@ -3,6 +3,7 @@
 #include "neighbors/CellGrid.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <utility>
@@ -126,6 +127,9 @@ void CellGrid::bin(std::span<const Vec3> x, std::span<const double> r) {
   // Count per cell (into start[c + 1]), then prefix sums over the levels in turn.
   for (std::size_t i = 0; i < n; ++i) {
     if (!x[i].allFinite()) throw std::invalid_argument("CellGrid::bin: position is not finite");
+    // A radius reaches into every query of its level (bin_r_max): NaN or inf would poison them.
+    if (!(r[i] >= 0.0) || !std::isfinite(r[i]))
+      throw std::invalid_argument("CellGrid::bin: radius is negative or not finite");
     const std::size_t level = level_of(r[i]);
     Level& g = m_levels[level];
     const std::size_t cell = cell_of(g, x[i]);

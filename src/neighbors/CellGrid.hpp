@@ -148,8 +148,12 @@ class CellGrid {
     for (std::size_t level = 0; level <= last; ++level) {
       const Level& g = m_levels[level];
       if ((binned ? g.bin_population : g.population) == 0) continue;
-      // The bins know their largest radius; the linked cells only their level's bound.
-      const double range = radius + (binned ? g.bin_r_max : g.r_hi) + reach;
+      // The bins know their largest radius; the linked cells only their level's bound. With
+      // no slack left (r_j = bin_r_max), rounding in the cell index could drop a sphere at a
+      // cell boundary whose distance is within ulps of its reach: a margin of 1e-9 of a cell
+      // (far above the rounding of any coordinate) keeps the binned query a superset.
+      const double range = binned ? radius + g.bin_r_max + reach + 1e-9 / g.inverse_edge[0]
+                                  : radius + g.r_hi + reach;
       std::array<int, 3> from{};
       std::array<int, 3> to{};
       bool all[3] = {false, false, false};

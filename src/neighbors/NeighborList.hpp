@@ -41,7 +41,6 @@ class NeighborBuilder {
              NeighborList& out);
 
   double skin() const { return m_skin; }
-  const CellGrid& grid() const { return m_grid; }
 
  private:
   CellGrid m_grid;

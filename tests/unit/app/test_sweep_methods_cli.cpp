@@ -30,6 +30,17 @@ std::string sweep_text() {
          "[[parameter]]\nkey = \"deposition.trials\"\nvalues = [2]\n";
 }
 
+// The line of `text` holding `needle` (empty when none does).
+std::string line_of(const std::string& text, const std::string& needle) {
+  const auto at = text.find(needle);
+  if (at == std::string::npos) return {};
+  const auto begin = text.rfind('\n', at);
+  const auto end = text.find('\n', at);
+  return text.substr(begin == std::string::npos ? 0 : begin + 1,
+                     end == std::string::npos ? std::string::npos
+                                              : end - (begin == std::string::npos ? 0 : begin + 1));
+}
+
 }  // namespace
 
 TEST_CASE("sweep --methods now and the rest with --resume give the whole sweep", "[cli][sweep]") {
@@ -101,8 +112,8 @@ TEST_CASE("sweep --resume redoes another build's finished run unless --reuse-bui
   REQUIRE(redo.exit_code == 0);
   // Seed 1 ran again (its run.json is this build's once more), seed 2 was reused.
   CHECK(read_json(run_json)["revision"] != "0123456789ab");
-  CHECK_THAT(redo.err, Contains("seed-2 (seed"));
-  CHECK_THAT(redo.err, Contains("finished earlier, reused"));
+  CHECK_THAT(line_of(redo.err, "deposition seed-2 (seed"), Contains("finished earlier, reused"));
+  CHECK_THAT(line_of(redo.err, "deposition seed-1 (seed"), !Contains("finished earlier, reused"));
   CHECK_FALSE(read_json(out / "sweep.json").contains("reused_builds"));
 
   as_other_build();
@@ -112,7 +123,8 @@ TEST_CASE("sweep --resume redoes another build's finished run unless --reuse-bui
   REQUIRE(keep.exit_code == 0);
   // Both reused: the other build's run is kept as it is, and the summary names that build.
   CHECK(read_json(run_json)["revision"] == "0123456789ab");
-  CHECK(keep.err.find("finished earlier, reused") != keep.err.rfind("finished earlier, reused"));
+  CHECK_THAT(line_of(keep.err, "deposition seed-1 (seed"), Contains("finished earlier, reused"));
+  CHECK_THAT(line_of(keep.err, "deposition seed-2 (seed"), Contains("finished earlier, reused"));
   CHECK(read_json(out / "sweep.json")["reused_builds"] == nlohmann::json({"0123456789ab"}));
 
   // Without --resume there is nothing to reuse; a revision with a space is not one.
@@ -125,4 +137,9 @@ TEST_CASE("sweep --resume redoes another build's finished run unless --reuse-bui
       {"sweep", sweep.string(), "--resume", "--reuse-build", "01234 56789", "--out", out.string()});
   CHECK(spaced.exit_code == 2);
   CHECK_THAT(spaced.err, Contains("no spaces"));
+  // Shards are merged by `beadpack merge`, which would not know the other build.
+  const auto sharded = run_beadpack({"sweep", sweep.string(), "--resume", "--reuse-build",
+                                     "0123456789ab", "--shard", "1/2", "--out", out.string()});
+  CHECK(sharded.exit_code == 2);
+  CHECK_THAT(sharded.err, Contains("--reuse-build"));
 }

@@ -213,10 +213,11 @@ TEST_CASE("binned runs hold every sphere within reach once, across wrapped and w
     for (std::uint32_t j = 0; j < x.size(); ++j) {
       if (d.minimum_image(x[j] - p).norm() < rp + r[j] + 0.02) REQUIRE(found.count(j) == 1);
     }
-    // Which row cases this query surely met. Largest level: 3 cells of 0.233 on x, so a
-    // range of at least one cell each side takes the whole row. Level 2 (radii up to 0.025,
-    // cells 0.07, 10 of them; it holds the smallest spheres, 0.024-0.025): a range across
-    // x = 0 or 0.7 wraps into two runs.
+    // A guard on the inputs, not the code: the queries must include both row cases, or a
+    // break in either would go unseen. Largest level: 3 cells of 0.233 on x, so a range of at
+    // least one cell each side takes the whole row. Level 2 (radii up to 0.025, cells of
+    // about 0.07; it holds the smallest spheres, 0.024-0.025): a range across x = 0 or 0.7
+    // wraps into two runs.
     whole_row = whole_row || rp + 0.1 + 0.02 >= 0.7 / 3.0;
     const double range_small = rp + 0.025 + 0.02;
     two_runs = two_runs || p.x() < range_small || p.x() + range_small >= 0.7;
