@@ -69,6 +69,11 @@ struct Variant {
   bool rolling;
 };
 
+// The DEM's skin for this bed: dem.skin smallest diameters, as run_dem sets it.
+double bed_skin(const Scene& scene, const Packing& bed) {
+  return scene.dem.skin * 2.0 * bed.min_radius();
+}
+
 // CPU seconds per particle-step of `steps` steps of the settled bed with `variant`'s physics.
 double kernel_cost(const Scene& scene, const Packing& bed, double dt, const Variant& variant,
                    std::int64_t steps) {
@@ -81,7 +86,7 @@ double kernel_cost(const Scene& scene, const Packing& bed, double dt, const Vari
   c.container = scene.container;
   c.gravity = Vec3(0.0, 0.0, -scene.dem.gravity);
   c.dt = dt;
-  c.skin = scene.dem.skin * 2.0 * bed.min_radius();
+  c.skin = bed_skin(scene, bed);
   c.r_min = bed.min_radius();
   c.r_max = bed.max_radius();
   dem::DemSolver solver(c);
@@ -100,8 +105,8 @@ double kernel_cost(const Scene& scene, const Packing& bed, double dt, const Vari
 // price of each rebuild the pour triggers (a binary pour rebuilds every ~20 steps while its
 // beads fall).
 double neighbor_build_cost(const Scene& scene, const Packing& bed, int builds) {
-  const double skin = scene.dem.skin * 2.0 * bed.min_radius();
-  NeighborBuilder builder(Domain::of(scene.container), bed.min_radius(), bed.max_radius(), skin);
+  NeighborBuilder builder(Domain::of(scene.container), bed.min_radius(), bed.max_radius(),
+                          bed_skin(scene, bed));
   NeighborList list;
   builder.build(bed.x, bed.r, NeighborList::Kind::Half, list);  // warm: memory grown once
   const Timer t;

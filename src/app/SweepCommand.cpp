@@ -208,9 +208,7 @@ int sweep_command(const SweepArgs& args) {
       (args.checkpoint_every > 0.0 ? " --checkpoint-every " + format_value(args.checkpoint_every)
                                    : "") +
       " --resume";
-  std::string reuse_note;
-  for (const auto& other : args.reuse_builds) reuse_note += " --reuse-build " + other;
-  resume += reuse_note;
+  for (const auto& other : args.reuse_builds) resume += " --reuse-build " + other;
   set_interrupt_message("beadpack: interrupted; continue with: " + resume);
   std::vector<BatchJob> jobs;
   for (std::size_t p = 0; p < points.size(); ++p) {

@@ -80,12 +80,13 @@ class CellGrid {
   /// Bulk mode, for neighbor lists: bins all spheres at once by a counting sort, so that each
   /// cell's spheres, with copies of their centres and radii, lie next to each other in
   /// memory, and a row of cells is one run of slots. A query then streams through arrays
-  /// instead of chasing one link per sphere (the linked cells cost a cache miss per
-  /// candidate; the neighbor-list build was a third of a binary pour's time). The bins are
+  /// instead of chasing one link per sphere (the neighbor-list build was a third of a binary
+  /// pour's time with the linked cells). The bins are
   /// apart from what insert() holds: bin() empties that, and the bins last until the next
   /// bin(). Within a cell the slots keep the ids' order. Binned queries reach as far as each
   /// level's largest binned radius needs, so a radius above `r_max` is found without extra
-  /// reach. invalid_argument when a position is not finite or x and r differ in length.
+  /// reach. invalid_argument when a position is not finite, a radius is negative or not
+  /// finite, or x and r differ in length.
   void bin(std::span<const Vec3> x, std::span<const double> r);
   /// The binned spheres, slot by slot (valid until the next bin()).
   struct Slots {
@@ -148,12 +149,12 @@ class CellGrid {
     for (std::size_t level = 0; level <= last; ++level) {
       const Level& g = m_levels[level];
       if ((binned ? g.bin_population : g.population) == 0) continue;
-      // The bins know their largest radius; the linked cells only their level's bound. With
-      // no slack left (r_j = bin_r_max), rounding in the cell index could drop a sphere at a
-      // cell boundary whose distance is within ulps of its reach: a margin of 1e-9 of a cell
-      // (far above the rounding of any coordinate) keeps the binned query a superset.
-      const double range = binned ? radius + g.bin_r_max + reach + 1e-9 / g.inverse_edge[0]
-                                  : radius + g.r_hi + reach;
+      // The bins know their largest radius; the linked cells only their level's bound. Where
+      // no slack is left (r_j at that radius), rounding in a cell index could drop a sphere
+      // at a cell boundary whose distance is within ulps of its reach: a margin of 1e-9 of a
+      // cell (far above the rounding of any coordinate) keeps every query a superset.
+      const double range =
+          radius + (binned ? g.bin_r_max : g.r_hi) + reach + 1e-9 / g.inverse_edge[0];
       std::array<int, 3> from{};
       std::array<int, 3> to{};
       bool all[3] = {false, false, false};
