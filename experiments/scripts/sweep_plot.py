@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Plot and tabulate a finished `beadpack sweep` (its sweep.json): metric against a parameter,
 one line per method (or per value of a second parameter), mean with error bars over seeds.
+A sweep still running is read from `beadpack sweep FILE --out DIR --resume --partial`'s
+sweep.json: the title gives its finished and total runs, the table each point's runs.
 
     python3 experiments/scripts/sweep_plot.py results/vessel-size \\
         --x container.diameter --y packing_fraction.global --paper 0.018=0.56,0.035=0.58 \\
@@ -100,8 +102,13 @@ def main():
                 series = f"{series} #{position}"
             lines[series] = rows
         setting = sweep.get("setting", "full")
+        # `beadpack sweep --resume --partial` summarises a sweep still running: say so.
+        progress = ""
+        if sweep.get("partial"):
+            done = sweep["runs_finished"]
+            progress = f", partial: {done} of {done + sweep['runs_pending']} runs"
         titles.append(f"{sweep['name']} ({setting} setting, {len(sweep['seeds'])} seed(s) per "
-                      f"point, rev {sweep.get('revision', '?')[:7]})")
+                      f"point{progress}, rev {sweep.get('revision', '?')[:7]})")
     title = "; ".join(dict.fromkeys(titles))
 
     if args.table:

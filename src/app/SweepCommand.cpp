@@ -46,6 +46,7 @@ struct SweepArgs {
   bool overwrite = false;
   bool quick = false;
   bool dry_run = false;
+  bool partial = false;           ///< --partial: summarise the finished runs, start none
   std::string shard;              ///< "I/N" as given; empty: every run
   std::string methods;            ///< --methods: a subset of the file's methods; empty: all of them
   double checkpoint_every = 0.0;  ///< --checkpoint-every: wall seconds; 0: only on a signal
@@ -118,6 +119,8 @@ int sweep_command(const SweepArgs& args) {
   // Under mpirun every rank runs its own shard into --out; rank 0 then merges (app/Mpi.hpp).
   const MpiWorld world = mpi_world();
   const bool mpi = world.size > 1 && !merging && !args.dry_run;
+  if (mpi && args.partial)
+    throw InputError("--partial: reads the folder and starts no run; run it without mpirun");
   if (mpi) {
     if (shard)
       throw InputError("--shard: under mpirun each rank takes its own shard; drop --shard");
@@ -287,7 +290,22 @@ int sweep_command(const SweepArgs& args) {
     return failed > 0 ? 1 : 0;
   }
   std::vector<BatchOutcome> outcomes;
-  if (merging) {
+  // --partial: the runs not finished yet (pending[j]); they count in no summary.
+  std::vector<char> pending(jobs.size(), 0);
+  std::size_t pending_runs = 0;
+  if (args.partial) {
+    // A days-long sweep read while it runs: run.json is written last, so a run still
+    // packing (or never started) is pending, never half-read.
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+      if (auto run = finished_run(jobs[j])) {
+        outcomes.push_back(std::move(*run));
+      } else {
+        outcomes.emplace_back();
+        pending[j] = 1;
+        ++pending_runs;
+      }
+    }
+  } else if (merging) {
     // Every run must be in the folder, finished by this build, or listed by its shard as
     // failed or skipped: the summaries are then those one uninterrupted sweep writes.
     std::map<std::size_t, BatchOutcome> listed;
@@ -336,6 +354,7 @@ int sweep_command(const SweepArgs& args) {
     stats::MethodSamples samples;
     std::vector<std::string> failed;
     std::string skipped;
+    std::size_t pending = 0;
   };
   std::vector<std::vector<Cell>> cells(points.size(), std::vector<Cell>(methods.size()));
   std::set<std::string> all_metrics;
@@ -348,7 +367,9 @@ int sweep_command(const SweepArgs& args) {
       cell.samples.method = std::string(method_name(methods[m]));
       for (std::size_t k = 0; k < seeds.size(); ++k, ++i) {
         const BatchOutcome& o = outcomes[i];
-        if (o.status == BatchOutcome::Status::Skipped) {
+        if (pending[i] != 0) {
+          ++cell.pending;
+        } else if (o.status == BatchOutcome::Status::Skipped) {
           cell.skipped = o.message;
         } else if (o.status == BatchOutcome::Status::Failed) {
           cell.failed.push_back("seed " + std::to_string(jobs[i].seed) + ": " + o.message);
@@ -363,6 +384,17 @@ int sweep_command(const SweepArgs& args) {
         }
       }
     }
+  }
+  if (done_runs == 0 && args.partial) {
+    std::error_code ec;
+    if (!existed) std::filesystem::remove_all(out, ec);
+    throw InputError(args.sweep + ": --partial: no run of the sweep has finished in " +
+                     out.string() + " yet (" + std::to_string(pending_runs) + " of " +
+                     std::to_string(jobs.size()) +
+                     " pending); nothing written. A run counts once its run.json is written "
+                     "by this build" +
+                     (args.reuse_builds.empty() ? std::string(" (other builds: --reuse-build)")
+                                                : std::string(" or a --reuse-build")));
   }
   if (done_runs == 0) {
     std::string why;
@@ -390,6 +422,12 @@ int sweep_command(const SweepArgs& args) {
   j["methods"] = sweep.methods;
   j["set"] = sweep.set;
   j["setting"] = sweep.is_quick ? "quick" : "full";
+  // Only a --partial summary says so: a finished sweep's sweep.json keeps its keys.
+  if (args.partial) {
+    j["partial"] = true;
+    j["runs_finished"] = done_runs;
+    j["runs_pending"] = pending_runs;
+  }
   nlohmann::json params = nlohmann::json::array();
   for (const auto& p : sweep.parameters) {
     nlohmann::json values = nlohmann::json::array();
@@ -413,6 +451,7 @@ int sweep_command(const SweepArgs& args) {
       c["runs"] = cell.samples.wall_s.size();
       c["failed"] = cell.failed;
       c["skipped"] = cell.skipped.empty() ? nlohmann::json(nullptr) : nlohmann::json(cell.skipped);
+      if (args.partial) c["pending"] = cell.pending;
       c["wall_s"] = summary_json(stats::summarize(cell.samples.wall_s));
       nlohmann::json metrics = nlohmann::json::object();
       for (const auto& [name, values] : cell.samples.metrics)
@@ -479,8 +518,13 @@ int sweep_command(const SweepArgs& args) {
   }
   write_file_atomic(out / "sweep.csv", csv.str());
   if (!args.quiet) {
-    std::cerr << "sweep: " << done_runs << " run(s) -> " << (out / "sweep.json").string() << ", "
-              << (out / "sweep.csv").string() << "\n";
+    std::cerr << "sweep: " << done_runs << " run(s)";
+    if (args.partial) {
+      std::cerr << " of " << jobs.size() << " (partial summary: " << pending_runs
+                << " still pending)";
+    }
+    std::cerr << " -> " << (out / "sweep.json").string() << ", " << (out / "sweep.csv").string()
+              << "\n";
   }
   if (failed_runs > 0) {
     std::cerr << "sweep: " << failed_runs << " run(s) failed (listed in sweep.json)\n";
@@ -647,6 +691,13 @@ void add_sweep_command(CLI::App& cli, Action& chosen) {
   cmd->add_flag("--dry-run", args->dry_run,
                 "Validate every point's scene and print the plan (points, runs, beads); run "
                 "nothing, write nothing");
+  cmd->add_flag("--partial", args->partial,
+                "With --resume: start no run; write sweep.json and sweep.csv of the runs "
+                "finished so far (sweep.json counts the pending ones), to read a long sweep "
+                "while it runs. The sweep, resumed, writes the whole summaries at its end")
+      ->needs(resume)
+      ->excludes("--shard")
+      ->excludes("--dry-run");
   cmd->callback([&chosen, args] { chosen = [args] { return sweep_command(*args); }; });
 }
 

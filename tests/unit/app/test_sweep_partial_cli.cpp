@@ -1,0 +1,120 @@
+// Copyright (c) 2026 the beadpack authors
+// SPDX-License-Identifier: MIT
+//
+// `sweep --resume --partial`: the summaries of a sweep still running, from its finished runs
+// only, without starting one; the sweep resumed later writes the whole summaries.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "support/Files.hpp"
+#include "support/JsonFile.hpp"
+#include "support/Process.hpp"
+#include "support/WithoutTiming.hpp"
+
+using namespace beadpack::test;
+using namespace beadpack::test::files;
+using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+
+// One point, two methods, two seeds on the quick scene (seconds).
+std::string sweep_text() {
+  return "scene = \"" + std::string(BEADPACK_SOURCE_DIR) +
+         "/experiments/scenes/quick.toml\"\n"
+         "methods = [\"deposition\", \"ls\"]\nseeds = 2\n"
+         "metrics = [\"packing_fraction.sensor\", \"coordination.all.mean\"]\n"
+         "[[parameter]]\nkey = \"deposition.trials\"\nvalues = [2]\n";
+}
+
+// The sweep.csv row of `method` (empty when there is none).
+std::string csv_row(const std::string& csv, const std::string& method) {
+  std::istringstream in(csv);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.starts_with("0," + method + ",")) return line;
+  }
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("sweep --partial summarises the finished runs and starts none", "[cli][sweep]") {
+  TempDir dir;
+  const auto sweep = dir / "s.toml";
+  write_text(sweep, sweep_text());
+  const auto whole = dir / "whole";
+  REQUIRE(run_beadpack({"sweep", sweep.string(), "--out", whole.string(), "--quiet"}).exit_code ==
+          0);
+  // A study half done: both deposition runs and LS seed 1 finished; LS seed 2 was stopped
+  // while it packed (its folder holds no run.json, the last file a run writes).
+  const auto study = dir / "study";
+  fs::copy(whole, study, fs::copy_options::recursive);
+  fs::remove(study / "sweep.json");
+  fs::remove(study / "sweep.csv");
+  const auto in_flight = study / "point-0" / "ls" / "seed-2";
+  fs::remove(in_flight / "run.json");
+
+  const auto partial =
+      run_beadpack({"sweep", sweep.string(), "--resume", "--partial", "--out", study.string()});
+  INFO(partial.err);
+  REQUIRE(partial.exit_code == 0);
+  CHECK_THAT(partial.err, Contains("3 run(s) of 4 (partial summary: 1 still pending)"));
+  // No run was started: the stopped one is still without its run.json.
+  CHECK_FALSE(fs::exists(in_flight / "run.json"));
+  const nlohmann::json part = read_json(study / "sweep.json");
+  CHECK(part["partial"] == true);
+  CHECK(part["runs_finished"] == 3);
+  CHECK(part["runs_pending"] == 1);
+  const nlohmann::json& ls = part["points"][0]["methods"]["ls"];
+  CHECK(ls["runs"] == 1);
+  CHECK(ls["pending"] == 1);
+  CHECK(ls["metrics"]["packing_fraction.sensor"]["n"] == 1);
+  // A (point, method) whose runs have all finished has the whole sweep's summary.
+  const nlohmann::json full = read_json(whole / "sweep.json");
+  CHECK(without_timing(part["points"][0]["methods"]["deposition"]["metrics"]) ==
+        without_timing(full["points"][0]["methods"]["deposition"]["metrics"]));
+  CHECK(part["points"][0]["methods"]["deposition"]["pending"] == 0);
+  const std::string csv = read_text(study / "sweep.csv");
+  CHECK(csv_row(csv, "deposition") == csv_row(read_text(whole / "sweep.csv"), "deposition"));
+  CHECK_THAT(csv_row(csv, "ls"), Contains(",1,"));  // the runs column: one finished
+
+  // Resumed, the sweep runs the pending run and writes the whole sweep's summaries, with no
+  // trace of the partial ones.
+  const auto rest = run_beadpack({"sweep", sweep.string(), "--resume", "--out", study.string()});
+  INFO(rest.err);
+  REQUIRE(rest.exit_code == 0);
+  CHECK(fs::exists(in_flight / "run.json"));
+  const nlohmann::json done = read_json(study / "sweep.json");
+  CHECK_FALSE(done.contains("partial"));
+  CHECK(without_timing(done) == without_timing(full));
+  CHECK(read_text(study / "sweep.csv") == read_text(whole / "sweep.csv"));
+}
+
+TEST_CASE("sweep --partial with nothing finished, without --resume or with --shard is refused",
+          "[cli][sweep]") {
+  TempDir dir;
+  const auto sweep = dir / "s.toml";
+  write_text(sweep, sweep_text());
+  // Nothing has finished: exit 2, and the folder the command would have made is not left.
+  const auto none = run_beadpack(
+      {"sweep", sweep.string(), "--resume", "--partial", "--out", (dir / "none").string()});
+  CHECK(none.exit_code == 2);
+  CHECK_THAT(none.err, Contains("no run of the sweep has finished"));
+  CHECK_THAT(none.err, Contains("4 of 4 pending"));
+  CHECK_FALSE(fs::exists(dir / "none"));
+  // --partial reads what --resume would reuse; a shard's runs are summarised by merge.
+  const auto alone =
+      run_beadpack({"sweep", sweep.string(), "--partial", "--out", (dir / "alone").string()});
+  CHECK(alone.exit_code == 2);
+  CHECK_THAT(alone.err, Contains("--resume"));
+  CHECK_FALSE(fs::exists(dir / "alone"));
+  const auto sharded = run_beadpack({"sweep", sweep.string(), "--resume", "--partial", "--shard",
+                                     "1/2", "--out", (dir / "shard").string()});
+  CHECK(sharded.exit_code == 2);
+  CHECK_THAT(sharded.err, Contains("--shard"));
+  CHECK_FALSE(fs::exists(dir / "shard"));
+}
