@@ -28,8 +28,9 @@ PAIRS = ["L-L", "L-S", "S-L", "S-S", "all"]
 def mean_sd(values):
     if not values:
         return "–"
-    sd = statistics.stdev(values) if len(values) > 1 else 0.0
-    return f"{statistics.fmean(values):.2f} ± {sd:.2f}"
+    if len(values) == 1:
+        return f"{values[0]:.2f}"  # one seed: no sd to give
+    return f"{statistics.fmean(values):.2f} ± {statistics.stdev(values):.2f}"
 
 
 def gap_index(gaps, target):

@@ -94,9 +94,18 @@ def main():
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     axes[-1, 0].set_xlabel("fractional height")
-    names = "; ".join(dict.fromkeys(f"{sweep['name']} ({sweep.get('setting', 'full')} setting, "
-                                    f"rev {sweep.get('revision', '?')[:7]})" for sweep in sweeps))
-    fig.suptitle(f"{names}; band: ± sd over seeds", fontsize=9)
+    def describe(sweep):
+        # A `sweep --resume --partial` summary is of a sweep still running; runs reused from
+        # other builds (--reuse-build) keep their own revision in run.json.
+        text = f"{sweep['name']} ({sweep.get('setting', 'full')} setting, rev {sweep.get('revision', '?')[:7]}"
+        if sweep.get("reused_builds"):
+            text += " and " + ", ".join(r[:7] for r in sweep["reused_builds"])
+        if sweep.get("partial"):
+            done = sweep["runs_finished"]
+            text += f", partial: {done} of {done + sweep['runs_pending']} runs"
+        return text + ")"
+    names = "\n".join(dict.fromkeys(describe(sweep) for sweep in sweeps))
+    fig.suptitle(f"{names}\nband: ± sd over seeds", fontsize=9)
     fig.tight_layout()
     fig.savefig(args.out, dpi=120)
 

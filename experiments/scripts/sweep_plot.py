@@ -28,6 +28,7 @@ import argparse
 import json
 import os
 import sys
+import textwrap
 
 
 def parameter_value(point, column):
@@ -102,14 +103,17 @@ def main():
                 series = f"{series} #{position}"
             lines[series] = rows
         setting = sweep.get("setting", "full")
-        # `beadpack sweep --resume --partial` summarises a sweep still running: say so.
+        # `beadpack sweep --resume --partial` summarises a sweep still running: say so; runs
+        # kept from other builds (--reuse-build) are named after the summary's own build.
         progress = ""
         if sweep.get("partial"):
             done = sweep["runs_finished"]
             progress = f", partial: {done} of {done + sweep['runs_pending']} runs"
+        builds = [sweep.get("revision", "?")[:7]] + [r[:7] for r in sweep.get("reused_builds", [])]
         titles.append(f"{sweep['name']} ({setting} setting, {len(sweep['seeds'])} seed(s) per "
-                      f"point{progress}, rev {sweep.get('revision', '?')[:7]})")
-    title = "; ".join(dict.fromkeys(titles))
+                      f"point{progress}, rev {' + '.join(builds)})")
+    # One line per sweep, wrapped to the figure's width.
+    title = "\n".join(textwrap.fill(t, 90) for t in dict.fromkeys(titles))
 
     if args.table:
         header = [args.x, "method", "runs"] + args.y
