@@ -22,6 +22,9 @@ import statistics
 def load_runs(folder, runs):
     with open(os.path.join(folder, "sweep.json")) as f:
         sweep = json.load(f)
+    # The runs the summary counts: made by its build or one it reused (--reuse-build); a
+    # folder may also hold another build's run, which the sweep would redo.
+    builds = {sweep.get("revision")} | set(sweep.get("reused_builds", []))
     for point in sweep["points"]:
         label = ", ".join(f"{k}={v}" for k, v in point["parameters"].items()
                           if k != "composition.count")
@@ -29,6 +32,12 @@ def load_runs(folder, runs):
             pattern = os.path.join(folder, f"point-{point['index']}", method, "seed-*",
                                    "report.json")
             for path in sorted(glob.glob(pattern)):
+                run_path = os.path.join(os.path.dirname(path), "run.json")
+                if not os.path.exists(run_path):
+                    continue  # not finished (run.json is written last)
+                with open(run_path) as f:
+                    if json.load(f).get("revision") not in builds:
+                        continue
                 with open(path) as f:
                     profile = json.load(f)["profile"]
                 runs.setdefault(label, {"index": point["index"], "methods": {}})

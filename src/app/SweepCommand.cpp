@@ -22,6 +22,7 @@
 #include "app/Commands.hpp"
 #include "app/ExitCodes.hpp"
 #include "app/Mpi.hpp"
+#include "app/RunPipeline.hpp"
 #include "core/Errors.hpp"
 #include "core/Interrupt.hpp"
 #include "core/Version.hpp"
@@ -194,10 +195,19 @@ int sweep_command(const SweepArgs& args) {
   // removes nothing, and each run folder is written whole or not at all. merge reads the
   // folder the shards' runs were gathered into.
   bool existed = std::filesystem::exists(out);
-  if (args.resume || shard || merging)
+  if (args.partial) {
+    // --partial reads a folder a sweep is writing: it makes none (nor removes one), so it
+    // can never race that sweep over the folder's existence.
+    if (!std::filesystem::is_directory(out)) {
+      throw InputError("--partial: " + out.string() +
+                       ": no such folder; --partial summarises the --out folder of a sweep "
+                       "started earlier");
+    }
+  } else if (args.resume || shard || merging) {
     ensure_directory(out);
-  else
+  } else {
     existed = prepare_batch_folder(out, args.overwrite, earlier, "sweep");
+  }
   std::vector<std::uint64_t> seeds;
   for (std::size_t k = 1; k <= sweep.seeds; ++k)
     seeds.push_back(stats::derived_seed(sweep.seed, k));
@@ -295,15 +305,40 @@ int sweep_command(const SweepArgs& args) {
   std::size_t pending_runs = 0;
   if (args.partial) {
     // A days-long sweep read while it runs: run.json is written last, so a run still
-    // packing (or never started) is pending, never half-read.
+    // packing (or never started) is pending, never half-read. A (point, method) the sweep
+    // skips for a scene the method cannot run (check_runnable, before any work) is skipped
+    // here too; a run that failed left nothing and is pending, as --resume would redo it.
+    std::map<std::size_t, std::string> skip_message;
     for (std::size_t j = 0; j < jobs.size(); ++j) {
       if (auto run = finished_run(jobs[j])) {
         outcomes.push_back(std::move(*run));
-      } else {
-        outcomes.emplace_back();
+        continue;
+      }
+      BatchOutcome o;
+      auto known = skip_message.find(jobs[j].group);
+      if (known == skip_message.end()) {
+        std::string why;
+        try {
+          check_runnable(*jobs[j].scene, jobs[j].method);
+        } catch (const InputError& e) {
+          why = e.what();
+        }
+        known = skip_message.emplace(jobs[j].group, why).first;
+      }
+      if (known->second.empty()) {
         pending[j] = 1;
         ++pending_runs;
+      } else {
+        o.status = BatchOutcome::Status::Skipped;
+        o.message = known->second;
       }
+      outcomes.push_back(std::move(o));
+    }
+    if (pending_runs == 0) {
+      throw InputError(args.sweep + ": --partial: no run of the sweep in " + out.string() +
+                       " is pending; `beadpack sweep " + args.sweep + " --out " + args.out +
+                       " --resume` (with the same options) writes its whole summaries. Nothing "
+                       "written");
     }
   } else if (merging) {
     // Every run must be in the folder, finished by this build, or listed by its shard as
@@ -386,15 +421,13 @@ int sweep_command(const SweepArgs& args) {
     }
   }
   if (done_runs == 0 && args.partial) {
-    std::error_code ec;
-    if (!existed) std::filesystem::remove_all(out, ec);
     throw InputError(args.sweep + ": --partial: no run of the sweep has finished in " +
                      out.string() + " yet (" + std::to_string(pending_runs) + " of " +
                      std::to_string(jobs.size()) +
-                     " pending); nothing written. A run counts once its run.json is written "
-                     "by this build" +
-                     (args.reuse_builds.empty() ? std::string(" (other builds: --reuse-build)")
-                                                : std::string(" or a --reuse-build")));
+                     " pending); nothing written. A run counts once its folder holds the "
+                     "run.json of the same method, seed and scene by this build or a "
+                     "--reuse-build one: give the running sweep's --quick, --methods and "
+                     "--reuse-build");
   }
   if (done_runs == 0) {
     std::string why;
@@ -693,8 +726,9 @@ void add_sweep_command(CLI::App& cli, Action& chosen) {
                 "nothing, write nothing");
   cmd->add_flag("--partial", args->partial,
                 "With --resume: start no run; write sweep.json and sweep.csv of the runs "
-                "finished so far (sweep.json counts the pending ones), to read a long sweep "
-                "while it runs. The sweep, resumed, writes the whole summaries at its end")
+                "finished so far in the existing --out (sweep.json counts the pending ones, "
+                "failed runs among them), to read a long sweep while it runs. The sweep writes "
+                "the whole summaries at its end; refused when no run is pending")
       ->needs(resume)
       ->excludes("--shard")
       ->excludes("--dry-run");
