@@ -14,6 +14,7 @@
 #include "support/Files.hpp"
 #include "support/JsonFile.hpp"
 #include "support/Process.hpp"
+#include "support/SweepText.hpp"
 #include "support/WithoutTiming.hpp"
 
 using namespace beadpack::test;
@@ -25,13 +26,7 @@ namespace {
 
 // 2 points x 2 seeds of deposition on the quick scene (seconds); no timing metric in the CSV,
 // so a merged sweep.csv must equal the serial one byte for byte.
-std::string sweep_text() {
-  return "scene = \"" + std::string(BEADPACK_SOURCE_DIR) +
-         "/experiments/scenes/quick.toml\"\n"
-         "methods = [\"deposition\"]\nseeds = 2\n"
-         "metrics = [\"packing_fraction.sensor\", \"coordination.all.mean\"]\n"
-         "[[parameter]]\nkey = \"deposition.trials\"\nvalues = [1, 3]\n";
-}
+std::string sweep_text() { return quick_sweep_text("\"deposition\"", "deposition.trials", "1, 3"); }
 
 int run(const std::vector<std::string>& args) {
   const auto r = run_beadpack(args);

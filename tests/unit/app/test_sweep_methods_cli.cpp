@@ -12,6 +12,7 @@
 #include "support/Files.hpp"
 #include "support/JsonFile.hpp"
 #include "support/Process.hpp"
+#include "support/SweepText.hpp"
 #include "support/WithoutTiming.hpp"
 
 using namespace beadpack::test;
@@ -23,11 +24,7 @@ namespace {
 
 // One point, two methods, two seeds on the quick scene (seconds).
 std::string sweep_text() {
-  return "scene = \"" + std::string(BEADPACK_SOURCE_DIR) +
-         "/experiments/scenes/quick.toml\"\n"
-         "methods = [\"deposition\", \"ls\"]\nseeds = 2\n"
-         "metrics = [\"packing_fraction.sensor\", \"coordination.all.mean\"]\n"
-         "[[parameter]]\nkey = \"deposition.trials\"\nvalues = [2]\n";
+  return quick_sweep_text("\"deposition\", \"ls\"", "deposition.trials", "2");
 }
 
 // The line of `text` holding `needle` (empty when none does).

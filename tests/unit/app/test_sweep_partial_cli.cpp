@@ -13,6 +13,7 @@
 #include "support/Files.hpp"
 #include "support/JsonFile.hpp"
 #include "support/Process.hpp"
+#include "support/SweepText.hpp"
 #include "support/WithoutTiming.hpp"
 
 using namespace beadpack::test;
@@ -25,11 +26,7 @@ namespace {
 // Two points, two methods, two seeds on the quick scene (seconds). Point 1's 100,000 beads
 // overfill the 15 mm mould, so the sweep skips both methods there before any work.
 std::string sweep_text() {
-  return "scene = \"" + std::string(BEADPACK_SOURCE_DIR) +
-         "/experiments/scenes/quick.toml\"\n"
-         "methods = [\"deposition\", \"ls\"]\nseeds = 2\n"
-         "metrics = [\"packing_fraction.sensor\", \"coordination.all.mean\"]\n"
-         "[[parameter]]\nkey = \"composition.count\"\nvalues = [800, 100000]\n";
+  return quick_sweep_text("\"deposition\", \"ls\"", "composition.count", "800, 100000");
 }
 
 // The cells of point 0's sweep.csv row of `method` (empty when there is none).
