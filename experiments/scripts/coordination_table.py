@@ -17,10 +17,9 @@ so a sweep still running counts as far as it got; the `seeds` column says how ma
 Standard library only.
 """
 import argparse
-import glob
-import json
-import os
 import statistics
+
+from sweep_runs import finished_runs, small_fraction
 
 PAIRS = ["L-L", "L-S", "S-L", "S-S", "all"]
 
@@ -47,40 +46,29 @@ def main():
     ap.add_argument("--friction", action="store_true", help="rows per material.friction too")
     opts = ap.parse_args()
     rows = {}
-    for folder in opts.folders:
-        for path in sorted(glob.glob(os.path.join(folder, "point-*", "*", "seed-*", "run.json"))):
-            report_path = os.path.join(os.path.dirname(path), "report.json")
-            if not os.path.exists(report_path):
-                continue
-            with open(path) as fh:
-                run = json.load(fh)
-            with open(report_path) as fh:
-                report = json.load(fh)
-            scene = run["scene"]
-            f = float(scene["composition"]["volume_fractions"].get("S", 0.0))
-            mu = float(scene["material"]["friction"]) if opts.friction else None
-            key = (f, mu, run["method"])
-            row = rows.setdefault(key, {"n": 0, "count": [], "exact": [], "share": [],
-                                        "gap": ([], [], []), **{p: [] for p in PAIRS}})
-            row["n"] += 1
-            row["count"].append(report["particles"] if "particles" in report else 0)
-            c = report["coordination"]
-            for p in PAIRS:
-                if p in c and c[p].get("mean") is not None:
-                    row[p].append(float(c[p]["mean"]))
-            row["exact"].append(float(report["coordination_exact"]["all"]["mean"]))
-            ll = c.get("L-L", {}).get("mean")
-            ls = c.get("L-S", {}).get("mean")
-            if ll is not None and ls is not None and ll + ls > 0:
-                row["share"].append(ll / (ll + ls))
-            vs = report.get("coordination_vs_gap")
-            if vs:
-                gaps = vs["gaps"]
-                r_c = float(report["capillary_radius"])
-                for k, target in enumerate((2 * r_c - 6e-6, 2 * r_c, 2 * r_c + 6e-6)):
-                    at = gap_index(gaps, target)
-                    if at is not None:
-                        row["gap"][k].append(float(vs["all"]["mean"][at]))
+    for run, report in finished_runs(opts.folders):
+        f = small_fraction(run)
+        mu = float(run["scene"]["material"]["friction"]) if opts.friction else None
+        row = rows.setdefault((f, mu, run["method"]),
+                              {"n": 0, "exact": [], "share": [], "gap": ([], [], []),
+                               **{p: [] for p in PAIRS}})
+        row["n"] += 1
+        c = report["coordination"]
+        for p in PAIRS:
+            if p in c and c[p].get("mean") is not None:
+                row[p].append(float(c[p]["mean"]))
+        row["exact"].append(float(report["coordination_exact"]["all"]["mean"]))
+        ll = c.get("L-L", {}).get("mean")
+        ls = c.get("L-S", {}).get("mean")
+        if ll is not None and ls is not None and ll + ls > 0:
+            row["share"].append(ll / (ll + ls))
+        vs = report.get("coordination_vs_gap")
+        if vs:
+            r_c = float(report["capillary_radius"])
+            for k, target in enumerate((2 * r_c - 6e-6, 2 * r_c, 2 * r_c + 6e-6)):
+                at = gap_index(vs["gaps"], target)
+                if at is not None:
+                    row["gap"][k].append(float(vs["all"]["mean"][at]))
     if not rows:
         raise SystemExit("coordination_table: no runs with report.json under " +
                          ", ".join(opts.folders))
@@ -104,7 +92,7 @@ def main():
         print(rule + "---|---|---|---|")
         for key in order:
             f, mu, method = key
-            low, mid, high = (row_values for row_values in rows[key]["gap"])
+            low, mid, high = rows[key]["gap"]
             if not (low and mid and high):
                 continue
             cells = [f"{100 * f:g}"] + ([f"{mu:g}"] if opts.friction else []) + \

@@ -17,12 +17,11 @@ span below some fraction, none above, as few seeds at coarse steps often give) t
 finite fit, and the threshold is given as the bracket between those fractions.
 """
 import argparse
-import glob
-import json
 import math
-import os
 import random
 import sys
+
+from sweep_runs import finished_runs, small_fraction
 
 
 def fit(samples):
@@ -127,24 +126,14 @@ def main():
     opts = ap.parse_args()
     groups = {}
     clusters = {}
-    for folder in opts.folders:
-        # Every finished run: its folder holds report.json and run.json, whose scene gives the
-        # vessel and the small fraction, so a sweep still running (no sweep.json yet) or
-        # stopped part way is read as far as it got.
-        for path in sorted(glob.glob(os.path.join(folder, "point-*", "*", "seed-*", "run.json"))):
-            report = os.path.join(os.path.dirname(path), "report.json")
-            if not os.path.exists(report):
-                continue
-            with open(path) as fh:
-                run = json.load(fh)
-            scene = run["scene"]
-            f = float(scene["composition"]["volume_fractions"].get("S", 0.0))
-            vessel = scene["container"].get("diameter")
-            with open(report) as fh:
-                network = json.load(fh)["network"]["L-L"]
-            key = (vessel, run["method"])
-            groups.setdefault(key, []).append((f, 1.0 if network["spans"] else 0.0))
-            clusters.setdefault(key, []).append((f, float(network["largest_fraction"])))
+    for run, report in finished_runs(opts.folders):
+        # The run's scene gives the vessel and the small fraction.
+        f = small_fraction(run)
+        vessel = run["scene"]["container"].get("diameter")
+        network = report["network"]["L-L"]
+        key = (vessel, run["method"])
+        groups.setdefault(key, []).append((f, 1.0 if network["spans"] else 0.0))
+        clusters.setdefault(key, []).append((f, float(network["largest_fraction"])))
     if not groups:
         raise SystemExit("percolation_threshold: no runs with report.json under " +
                          ", ".join(opts.folders))

@@ -308,29 +308,31 @@ int sweep_command(const SweepArgs& args) {
     // packing (or never started) is pending, never half-read. A (point, method) the sweep
     // skips for a scene the method cannot run (check_runnable, before any work) is skipped
     // here too; a run that failed left nothing and is pending, as --resume would redo it.
-    std::map<std::size_t, std::string> skip_message;
+    // Per (point, method) group: why check_runnable refuses its scene, empty when it runs.
+    std::map<std::size_t, std::string> refusal;
+    const auto refused = [&](const BatchJob& job) -> const std::string& {
+      auto it = refusal.find(job.group);
+      if (it == refusal.end()) {
+        std::string why;
+        try {
+          check_runnable(*job.scene, job.method);
+        } catch (const InputError& e) {
+          why = e.what();
+        }
+        it = refusal.emplace(job.group, std::move(why)).first;
+      }
+      return it->second;
+    };
     for (std::size_t j = 0; j < jobs.size(); ++j) {
       if (auto run = finished_run(jobs[j])) {
         outcomes.push_back(std::move(*run));
         continue;
       }
-      BatchOutcome o;
-      auto known = skip_message.find(jobs[j].group);
-      if (known == skip_message.end()) {
-        std::string why;
-        try {
-          check_runnable(*jobs[j].scene, jobs[j].method);
-        } catch (const InputError& e) {
-          why = e.what();
-        }
-        known = skip_message.emplace(jobs[j].group, why).first;
-      }
-      if (known->second.empty()) {
+      BatchOutcome o;  // Skipped, with the refusal's message, unless it is pending
+      o.message = refused(jobs[j]);
+      if (o.message.empty()) {
         pending[j] = 1;
         ++pending_runs;
-      } else {
-        o.status = BatchOutcome::Status::Skipped;
-        o.message = known->second;
       }
       outcomes.push_back(std::move(o));
     }

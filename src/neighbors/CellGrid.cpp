@@ -49,6 +49,7 @@ CellGrid::CellGrid(const Domain& domain, double r_min, double r_max, double reac
       g.inverse_edge[ua] = 1.0 / e;
       total *= static_cast<std::size_t>(g.n[ua]);
     }
+    g.query_margin = 1e-9 / g.inverse_edge[0];  // once per level, not per query
     g.head.assign(total, -1);
     m_levels.push_back(std::move(g));
   }

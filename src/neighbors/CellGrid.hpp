@@ -136,7 +136,8 @@ class CellGrid {
     std::vector<std::uint32_t> bin_start;
     std::vector<std::uint32_t> bin_cursor;
     std::size_t bin_population = 0;
-    double bin_r_max = 0.0;  ///< largest radius binned here, m
+    double bin_r_max = 0.0;     ///< largest radius binned here, m
+    double query_margin = 0.0;  ///< 1e-9 of a cell edge, m: see for_each_row
   };
 
   // The cells a query can reach, level by level and row by row (a row: fixed y and z, cells
@@ -153,8 +154,7 @@ class CellGrid {
       // no slack is left (r_j at that radius), rounding in a cell index could drop a sphere
       // at a cell boundary whose distance is within ulps of its reach: a margin of 1e-9 of a
       // cell (far above the rounding of any coordinate) keeps every query a superset.
-      const double range =
-          radius + (binned ? g.bin_r_max : g.r_hi) + reach + 1e-9 / g.inverse_edge[0];
+      const double range = radius + (binned ? g.bin_r_max : g.r_hi) + reach + g.query_margin;
       std::array<int, 3> from{};
       std::array<int, 3> to{};
       bool all[3] = {false, false, false};
