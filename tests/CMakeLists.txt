@@ -102,3 +102,20 @@ endif()
       ${CMAKE_CURRENT_BINARY_DIR}/${target}_slow_labels.cmake)
   endforeach()
 endforeach()
+
+# The study scripts' tests (experiments/scripts/tests/test_*.py): standard-library Python that
+# drives the binary, as a study does. python3 is one of ./scripts/setup's packages.
+find_package(Python3 3.8 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME "unit/experiments: study scripts (experiments/scripts/tests)"
+    COMMAND ${Python3_EXECUTABLE} -m unittest discover
+      -s ${CMAKE_SOURCE_DIR}/experiments/scripts/tests -v)
+  set_tests_properties("unit/experiments: study scripts (experiments/scripts/tests)" PROPERTIES
+    LABELS unit TIMEOUT 300 ENVIRONMENT
+    "BEADPACK_BIN=$<TARGET_FILE:beadpack>;BEADPACK_SOURCE_DIR=${CMAKE_SOURCE_DIR};OMP_WAIT_POLICY=PASSIVE")
+else()
+  add_test(NAME "unit/experiments: study scripts (skipped: no python3)"
+    COMMAND sh -c "echo 'no python3 was found (./scripts/setup installs it)'; exit 77")
+  set_tests_properties("unit/experiments: study scripts (skipped: no python3)" PROPERTIES
+    SKIP_RETURN_CODE 77)
+endif()
