@@ -131,10 +131,17 @@ class RunArchiveTest(unittest.TestCase):
         shutil.copytree(self.runs, runs)
         (runs / RUNS[0] / "run.json").unlink()  # still packing: run.json comes last
         (runs / RUNS[1] / "report.json").write_text("{ not json")  # damaged
+        (runs / RUNS[2] / "report.json").write_text("[]")  # JSON, but no report
+        shutil.copytree(runs / RUNS[3], runs / (RUNS[3] + ".old"))  # moved aside by hand
         kept = self.fresh("kept-half")
         saved = archive("save", runs, kept)
         self.assertEqual(saved.returncode, 0, saved.stderr)
-        self.assertEqual({str(Path(p).parent) for p in tree(kept)}, set(RUNS[2:]))
+        self.assertEqual({str(Path(p).parent) for p in tree(kept)}, {RUNS[3]})
+        # Written as beadpack writes files (0666 less the umask), not owner-only.
+        umask = os.umask(0)
+        os.umask(umask)
+        for path in tree(kept):
+            self.assertEqual((kept / path).stat().st_mode & 0o777, 0o666 & ~umask, path)
 
     def test_another_run_in_a_slot_is_refused_and_nothing_is_copied(self):
         kept = self.fresh("kept-conflict")
@@ -147,6 +154,42 @@ class RunArchiveTest(unittest.TestCase):
         self.assertEqual(refused.returncode, 2)
         self.assertIn(f"{RUNS[1]}/report.json", refused.stderr)
         self.assertEqual(tree(kept), before)
+
+    def test_restore_over_another_run_json_is_refused_and_nothing_is_copied(self):
+        kept = self.fresh("kept-newer")
+        self.assertEqual(archive("save", self.runs, kept).returncode, 0)
+        machine = self.fresh("newer-machine")
+        shutil.copytree(self.runs, machine)
+        shutil.rmtree(machine / RUNS[0])  # would be restored, were the restore not refused
+        newer = machine / RUNS[1] / "run.json"  # a run of another build in the slot
+        newer.write_bytes(newer.read_bytes().replace(b"{", b"{ ", 1))
+        before = tree(machine)
+        refused = archive("restore", kept, machine)
+        self.assertEqual(refused.returncode, 2)
+        self.assertIn(f"{RUNS[1]}/run.json", refused.stderr)
+        self.assertEqual(tree(machine), before)
+        saved = archive("save", machine, kept)  # and the other way round
+        self.assertEqual(saved.returncode, 2)
+        self.assertIn(f"{RUNS[1]}/run.json", saved.stderr)
+
+    def test_restore_refuses_a_slot_a_run_is_packing_in_but_finishes_its_own_stopped_copy(self):
+        kept = self.fresh("kept-busy")
+        self.assertEqual(archive("save", self.runs, kept).returncode, 0)
+        machine = self.fresh("busy-machine")
+        (machine / RUNS[2]).mkdir(parents=True)
+        (machine / RUNS[2] / "checkpoint.bin").write_bytes(b"a run in flight")
+        refused = archive("restore", kept, machine)
+        self.assertEqual(refused.returncode, 2)
+        self.assertIn(RUNS[2], refused.stderr)
+        self.assertEqual(set(tree(machine)), {f"{RUNS[2]}/checkpoint.bin"})
+        # A restore stopped between a run's two files left only its report.json: no run yet
+        # to any reader, and the next restore completes it.
+        shutil.rmtree(machine)
+        (machine / RUNS[2]).mkdir(parents=True)
+        shutil.copy(kept / RUNS[2] / "report.json", machine / RUNS[2])
+        restored = archive("restore", kept, machine)
+        self.assertEqual(restored.returncode, 0, restored.stderr)
+        self.assertEqual(tree(machine), tree(kept))
 
     def test_missing_or_empty_folders_are_exit_2_with_the_folder_named(self):
         missing = self.tmp / "no-such-folder"
