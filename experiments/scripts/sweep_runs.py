@@ -7,14 +7,20 @@ way is read as far as it got. Standard library only; the study scripts beside it
 import glob
 import json
 import os
+import re
+
+# A sweep's run folders exactly: a copy moved aside by hand (seed-1.old) is no run of it.
+RUN_DIR = re.compile(r"point-[0-9]+/[a-z]+/seed-[0-9]+")
 
 
 def finished_runs(folders):
     """(run.json, report.json) of every finished run under `folders`, in path order."""
     for folder in folders:
         for path in sorted(glob.glob(os.path.join(folder, "point-*", "*", "seed-*", "run.json"))):
-            report = os.path.join(os.path.dirname(path), "report.json")
-            if not os.path.exists(report):
+            run_dir = os.path.dirname(path)
+            report = os.path.join(run_dir, "report.json")
+            if not RUN_DIR.fullmatch(os.path.relpath(run_dir, folder).replace(os.sep, "/")) \
+                    or not os.path.exists(report):
                 continue
             with open(path) as fh:
                 run = json.load(fh)

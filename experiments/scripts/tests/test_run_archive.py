@@ -155,6 +155,20 @@ class RunArchiveTest(unittest.TestCase):
         self.assertIn(f"{RUNS[1]}/report.json", refused.stderr)
         self.assertEqual(tree(kept), before)
 
+    def test_study_scripts_read_an_archive_as_its_sweep_and_skip_moved_aside_copies(self):
+        kept = self.fresh("kept-read")
+        self.assertEqual(archive("save", self.runs, kept).returncode, 0)
+        table = SOURCE / "experiments" / "scripts" / "coordination_table.py"
+        from_sweep = subprocess.run([sys.executable, str(table), str(self.runs)],
+                                    capture_output=True, text=True)
+        self.assertEqual(from_sweep.returncode, 0, from_sweep.stderr)
+        self.assertIn("| deposition | 4 |", from_sweep.stdout)  # both points' two seeds
+        shutil.copytree(kept / RUNS[0], kept / (RUNS[0] + ".old"))  # not a fifth seed
+        from_archive = subprocess.run([sys.executable, str(table), str(kept)],
+                                      capture_output=True, text=True)
+        self.assertEqual(from_archive.returncode, 0, from_archive.stderr)
+        self.assertEqual(from_archive.stdout, from_sweep.stdout)
+
     def test_restore_over_another_run_json_is_refused_and_nothing_is_copied(self):
         kept = self.fresh("kept-newer")
         self.assertEqual(archive("save", self.runs, kept).returncode, 0)
