@@ -8,7 +8,7 @@ A full DEM study takes more CPU hours than one session's machine lives (issue 15
 bed and the 35 mm percolation beds are about an hour a run). The packings are megabytes a
 run, but `beadpack sweep --resume` reuses a run from its run.json and report.json alone
 (app/Batch.cpp, finished_run: same method, seed, resolved scene and build). So those two,
-about 125 kB a run, are what is archived (experiments/results/, committed with git), under
+120–190 kB a run, are what is archived (experiments/results/, committed with git), under
 the sweep's own layout point-P/METHOD/seed-K/. On the next machine, `restore` and then
 `beadpack sweep SWEEP --out RUNS --resume --reuse-build REV` (REV: the archived run.json's
 "revision") keeps them and packs only the rest; with runs still to pack, `--resume
