@@ -28,14 +28,14 @@ running in. Standard library only.
 import argparse
 import json
 import os
-import re
 import sys
 import tempfile
 
-RUN_FILES = ("run.json", "report.json")
-# A sweep's run folders exactly (app/SweepCommand.cpp): a renamed copy such as seed-1.old
-# beside them is no run of the sweep.
-RUN_DIR = re.compile(r"point-[0-9]+/[a-z]+/seed-[0-9]+")
+from sweep_runs import run_dirs  # the sweep's point-N/METHOD/seed-N folders, exactly
+
+# Files are written as beadpack writes its own (0666 less the umask), not mkstemp's 0600.
+UMASK = os.umask(0)
+os.umask(UMASK)
 
 
 def fail(message, code=2):
@@ -51,22 +51,6 @@ def read_object(path):
     except (OSError, ValueError):
         return None
     return data if isinstance(value, dict) else None
-
-
-def run_dirs(folder):
-    """The sweep run folders under folder (relative paths), in path order."""
-    found = []
-    for point in sorted(os.listdir(folder)):
-        if not os.path.isdir(os.path.join(folder, point)):
-            continue
-        for method in sorted(os.listdir(os.path.join(folder, point))):
-            if not os.path.isdir(os.path.join(folder, point, method)):
-                continue
-            for seed in sorted(os.listdir(os.path.join(folder, point, method))):
-                rel = f"{point}/{method}/{seed}"
-                if RUN_DIR.fullmatch(rel) and os.path.isdir(os.path.join(folder, rel)):
-                    found.append(rel)
-    return found
 
 
 def finished(folder):
@@ -91,9 +75,7 @@ def write_new(path, data):
     os.makedirs(folder, exist_ok=True)
     handle, temp = tempfile.mkstemp(dir=folder, prefix=".run_archive-")
     try:
-        umask = os.umask(0)
-        os.umask(umask)
-        os.fchmod(handle, 0o666 & ~umask)  # as beadpack writes its files, not mkstemp's 0600
+        os.fchmod(handle, 0o666 & ~UMASK)
         with os.fdopen(handle, "wb") as fh:
             fh.write(data)
             fh.flush()

@@ -13,18 +13,25 @@ import re
 RUN_DIR = re.compile(r"point-[0-9]+/[a-z]+/seed-[0-9]+")
 
 
+def run_dirs(folder):
+    """The sweep's run folders under `folder`, as paths relative to it, in path order."""
+    found = (os.path.relpath(path, folder).replace(os.sep, "/")
+             for path in glob.glob(os.path.join(folder, "point-*", "*", "seed-*")))
+    return sorted(rel for rel in found
+                  if RUN_DIR.fullmatch(rel) and os.path.isdir(os.path.join(folder, rel)))
+
+
 def finished_runs(folders):
     """(run.json, report.json) of every finished run under `folders`, in path order."""
     for folder in folders:
-        for path in sorted(glob.glob(os.path.join(folder, "point-*", "*", "seed-*", "run.json"))):
-            run_dir = os.path.dirname(path)
-            report = os.path.join(run_dir, "report.json")
-            if not RUN_DIR.fullmatch(os.path.relpath(run_dir, folder).replace(os.sep, "/")) \
-                    or not os.path.exists(report):
+        for rel in run_dirs(folder):
+            run_path = os.path.join(folder, rel, "run.json")
+            report_path = os.path.join(folder, rel, "report.json")
+            if not (os.path.exists(run_path) and os.path.exists(report_path)):
                 continue
-            with open(path) as fh:
+            with open(run_path) as fh:
                 run = json.load(fh)
-            with open(report) as fh:
+            with open(report_path) as fh:
                 yield run, json.load(fh)
 
 
