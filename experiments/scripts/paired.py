@@ -10,6 +10,7 @@ the mean paired difference, its sd, a 95 % t interval, and the relative differen
         --metric coordination.all.mean [--method dem] [--against 0,2]
 
 Standard library only. Metrics are report.json dotted paths (run.json's under `run.`).
+Bad input (no sweep.json, a point the sweep does not have) exits with code 2.
 """
 import argparse
 import json
@@ -17,6 +18,8 @@ import math
 import pathlib
 import statistics
 import sys
+
+from sweep_runs import run_dirs
 
 # Two-sided 95 % Student t quantiles for 1..30 degrees of freedom (then the normal's 1.96).
 T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
@@ -33,11 +36,20 @@ def lookup(doc, dotted):
     return node if isinstance(node, (int, float)) and not isinstance(node, bool) else None
 
 
+def fail(message):
+    print(f"paired.py: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
 def values(sweep_dir, point, method, metric):
-    """seed label -> value for one point and method."""
+    """seed label -> value for one point and method, over the sweep's exact run folders (a
+    copy moved aside by hand, seed-1.old, would otherwise pair with nothing or be counted)."""
     out = {}
-    base = sweep_dir / f"point-{point}" / method
-    for seed_dir in sorted(base.glob("seed-*")):
+    prefix = f"point-{point}/{method}/"
+    for rel in run_dirs(sweep_dir):
+        if not rel.startswith(prefix):
+            continue
+        seed_dir = sweep_dir / rel
         if metric.startswith("run."):
             path, key = seed_dir / "run.json", metric[4:]
         else:
@@ -58,11 +70,25 @@ def main():
     ap.add_argument("--metric", action="append", required=True)
     ap.add_argument("--method", default="dem")
     a = ap.parse_args()
-    sweep = json.loads((a.sweep_dir / "sweep.json").read_text())
-    points = [p["index"] for p in sweep["points"]]
+    sweep_json = a.sweep_dir / "sweep.json"
+    try:
+        sweep = json.loads(sweep_json.read_text())
+        points = [p["index"] for p in sweep["points"]]
+    except FileNotFoundError:
+        fail(f"{sweep_json}: no such file (a sweep run by shards writes it with "
+             f"`beadpack sweep FILE --out DIR --resume --partial`)")
+    except (OSError, ValueError, KeyError, TypeError) as err:
+        fail(f"{sweep_json}: not a beadpack sweep.json ({err})")
     if a.base not in points:
-        sys.exit(f"paired.py: --base {a.base}: the sweep has points {points}")
-    others = [int(x) for x in a.against.split(",") if x] or [p for p in points if p != a.base]
+        fail(f"--base {a.base}: the sweep has points {points}")
+    try:
+        others = [int(x) for x in a.against.split(",") if x]
+    except ValueError:
+        fail(f"--against {a.against!r}: expected comma-separated point indices, e.g. 0,2")
+    others = others or [p for p in points if p != a.base]
+    missing = [p for p in others if p not in points]
+    if missing:
+        fail(f"--against {a.against}: points {missing} are not in the sweep's {points}")
     print(f"| metric | point | vs base {a.base} | paired mean diff | sd | 95 % CI | relative | seeds |")
     print("|---|---|---|---|---|---|---|---|")
     for metric in a.metric:
