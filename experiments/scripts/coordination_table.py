@@ -17,9 +17,10 @@ so a sweep still running counts as far as it got; the `seeds` column says how ma
 Standard library only.
 """
 import argparse
+import os
 import statistics
 
-from sweep_runs import finished_runs, small_fraction
+from sweep_runs import reading, small_fraction, study_runs
 
 PAIRS = ["L-L", "L-S", "S-L", "S-S", "all"]
 
@@ -46,32 +47,31 @@ def main():
     ap.add_argument("--friction", action="store_true", help="rows per material.friction too")
     opts = ap.parse_args()
     rows = {}
-    for run, report in finished_runs(opts.folders):
-        f = small_fraction(run)
-        mu = float(run["scene"]["material"]["friction"]) if opts.friction else None
-        row = rows.setdefault((f, mu, run["method"]),
-                              {"n": 0, "exact": [], "share": [], "gap": ([], [], []),
-                               **{p: [] for p in PAIRS}})
+    for run_dir, run, report in study_runs(opts.folders):
+        with reading(os.path.join(run_dir, "run.json")):
+            f = small_fraction(run)
+            mu = float(run["scene"]["material"]["friction"]) if opts.friction else None
+            key = (f, mu, str(run["method"]))
+        row = rows.setdefault(key, {"n": 0, "exact": [], "share": [], "gap": ([], [], []),
+                                    **{p: [] for p in PAIRS}})
         row["n"] += 1
-        c = report["coordination"]
-        for p in PAIRS:
-            if p in c and c[p].get("mean") is not None:
-                row[p].append(float(c[p]["mean"]))
-        row["exact"].append(float(report["coordination_exact"]["all"]["mean"]))
-        ll = c.get("L-L", {}).get("mean")
-        ls = c.get("L-S", {}).get("mean")
-        if ll is not None and ls is not None and ll + ls > 0:
-            row["share"].append(ll / (ll + ls))
-        vs = report.get("coordination_vs_gap")
-        if vs:
-            r_c = float(report["capillary_radius"])
-            for k, target in enumerate((2 * r_c - 6e-6, 2 * r_c, 2 * r_c + 6e-6)):
-                at = gap_index(vs["gaps"], target)
-                if at is not None:
-                    row["gap"][k].append(float(vs["all"]["mean"][at]))
-    if not rows:
-        raise SystemExit("coordination_table: no runs with report.json under " +
-                         ", ".join(opts.folders))
+        with reading(os.path.join(run_dir, "report.json")):
+            c = report["coordination"]
+            for p in PAIRS:
+                if p in c and c[p].get("mean") is not None:
+                    row[p].append(float(c[p]["mean"]))
+            row["exact"].append(float(report["coordination_exact"]["all"]["mean"]))
+            ll = c.get("L-L", {}).get("mean")
+            ls = c.get("L-S", {}).get("mean")
+            if ll is not None and ls is not None and ll + ls > 0:
+                row["share"].append(ll / (ll + ls))
+            vs = report.get("coordination_vs_gap")
+            if vs:
+                r_c = float(report["capillary_radius"])
+                for k, target in enumerate((2 * r_c - 6e-6, 2 * r_c, 2 * r_c + 6e-6)):
+                    at = gap_index(vs["gaps"], target)
+                    if at is not None:
+                        row["gap"][k].append(float(vs["all"]["mean"][at]))
     order = sorted(rows, key=lambda k: (k[0], k[1] if k[1] is not None else 0.0, k[2]))
     lead = "| small vol% | " + ("friction | " if opts.friction else "") + "method | seeds |"
     rule = "|---|" + ("---|" if opts.friction else "") + "---|---|"

@@ -3,10 +3,12 @@
 paper's (Hassan et al., ../shared/seed): `paper_table.py LABEL=report.json ...` prints a
 Markdown table, one column per report, the paper's value in the last column.
 
-A figure a report does not hold (an observable it did not compute) prints as "–".
+A figure a report does not hold (an observable it did not compute) prints as "–". Bad input
+(an argument not LABEL=FILE, a file missing or not a beadpack report.json) exits with code 2.
 """
-import json
 import sys
+
+from sweep_runs import fail, load_json, reading
 
 # (label, JSON path, the paper's figure for the mono / 25 % binary bed, or "")
 ROWS = [
@@ -77,20 +79,21 @@ def show(label, value):
 
 
 def main(argv):
-    if len(argv) < 2 or any("=" not in a for a in argv[1:]):
-        sys.exit("usage: paper_table.py LABEL=report.json [LABEL=report.json ...]")
-    columns = []
+    bad = [a for a in argv[1:] if "=" not in a or a.startswith("=")]
+    if len(argv) < 2 or bad:
+        fail(f"{bad[0] + ': ' if bad else ''}expected LABEL=report.json arguments, "
+             f"e.g. paper_table.py 'dem 35 mm=results/run/report.json' [LABEL=report.json ...]")
+    columns = []  # (label, that report's cell of every row)
     for arg in argv[1:]:
         label, path = arg.split("=", 1)
-        with open(path) as f:
-            columns.append((label, json.load(f)))
+        report = load_json(path)
+        with reading(path):
+            columns.append((label, [show(name, cvg(report) if key == "coordination_vs_gap"
+                                         else get(report, key)) for name, key, _ in ROWS]))
     print("| figure | " + " | ".join(l for l, _ in columns) + " | paper |")
     print("|---" * (len(columns) + 2) + "|")
-    for label, path, paper in ROWS:
-        cells = []
-        for _, report in columns:
-            value = cvg(report) if path == "coordination_vs_gap" else get(report, path)
-            cells.append(show(label, value))
+    for row, (label, _, paper) in enumerate(ROWS):
+        cells = [column[row] for _, column in columns]
         if all(c == "–" for c in cells):
             continue
         print(f"| {label} | " + " | ".join(cells) + f" | {paper} |")

@@ -18,10 +18,11 @@ finite fit, and the threshold is given as the bracket between those fractions.
 """
 import argparse
 import math
+import os
 import random
 import sys
 
-from sweep_runs import finished_runs, small_fraction
+from sweep_runs import fail, figure_path, reading, small_fraction, study_runs
 
 
 def fit(samples):
@@ -126,17 +127,23 @@ def main():
     opts = ap.parse_args()
     groups = {}
     clusters = {}
-    for run, report in finished_runs(opts.folders):
-        # The run's scene gives the vessel and the small fraction.
-        f = small_fraction(run)
-        vessel = run["scene"]["container"].get("diameter")
-        network = report["network"]["L-L"]
-        key = (vessel, run["method"])
-        groups.setdefault(key, []).append((f, 1.0 if network["spans"] else 0.0))
-        clusters.setdefault(key, []).append((f, float(network["largest_fraction"])))
-    if not groups:
-        raise SystemExit("percolation_threshold: no runs with report.json under " +
-                         ", ".join(opts.folders))
+    for run_dir, run, report in study_runs(opts.folders):
+        run_path = os.path.join(run_dir, "run.json")
+        with reading(run_path):
+            # The run's scene gives the vessel and the small fraction.
+            f = small_fraction(run)
+            vessel = run["scene"]["container"].get("diameter")
+            key = (vessel, str(run["method"]))
+        if not isinstance(vessel, (int, float)) or isinstance(vessel, bool) or vessel <= 0:
+            fail(f"{run_path}: scene.container.diameter is {vessel!r}; the threshold is of "
+                 f"runs in a cylinder, of a diameter in metres > 0")
+        with reading(os.path.join(run_dir, "report.json")):
+            network = report["network"]["L-L"]
+            spans, largest = 1.0 if network["spans"] else 0.0, float(network["largest_fraction"])
+        groups.setdefault(key, []).append((f, spans))
+        clusters.setdefault(key, []).append((f, largest))
+    if opts.plot:
+        figure_path("--plot", opts.plot)
     print("| vessel | method | runs | fractions | threshold f* | 95 % interval | 0.9→0.1 width |")
     print("|---|---|---|---|---|---|---|")
     for (vessel, method), samples in ordered(groups):

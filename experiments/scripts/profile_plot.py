@@ -14,35 +14,57 @@ the same point has its runs pooled, so give each method from one folder only.
 """
 import argparse
 import glob
-import json
 import os
 import statistics
 
+from sweep_runs import figure_path, load_json, load_sweep, no_runs, reading
+
+GRID = [i / 100 for i in range(101)]
+
+
+def describe(sweep):
+    # A `sweep --resume --partial` summary is of a sweep still running; runs reused from
+    # other builds (--reuse-build) keep their own revision in run.json.
+    text = f"{sweep['name']} ({sweep.get('setting', 'full')} setting, rev {sweep.get('revision', '?')[:7]}"
+    if sweep.get("reused_builds"):
+        text += " and " + ", ".join(r[:7] for r in sweep["reused_builds"])
+    if sweep.get("partial"):
+        done = sweep["runs_finished"]
+        text += f", partial: {done} of {done + sweep['runs_pending']} runs"
+    return text + ")"
+
 
 def load_runs(folder, runs):
-    with open(os.path.join(folder, "sweep.json")) as f:
-        sweep = json.load(f)
-    # The runs the summary counts: made by its build or one it reused (--reuse-build); a
-    # folder may also hold another build's run, which the sweep would redo.
-    builds = {sweep.get("revision")} | set(sweep.get("reused_builds", []))
-    for point in sweep["points"]:
-        label = ", ".join(f"{k}={v}" for k, v in point["parameters"].items()
-                          if k != "composition.count")
-        for method in point["methods"]:
-            pattern = os.path.join(folder, f"point-{point['index']}", method, "seed-*",
-                                   "report.json")
-            for path in sorted(glob.glob(pattern)):
-                run_path = os.path.join(os.path.dirname(path), "run.json")
-                if not os.path.exists(run_path):
-                    continue  # not finished (run.json is written last)
-                with open(run_path) as f:
-                    if json.load(f).get("revision") not in builds:
-                        continue
-                with open(path) as f:
-                    profile = json.load(f)["profile"]
-                runs.setdefault(label, {"index": point["index"], "methods": {}})
-                runs[label]["methods"].setdefault(method, []).append(profile)
-    return sweep
+    """Adds the folder's finished runs' profiles to `runs`; returns its sweep's title line."""
+    sweep = load_sweep(folder)
+    with reading(os.path.join(folder, "sweep.json")):
+        title = describe(sweep)
+        # The runs the summary counts: made by its build or one it reused (--reuse-build); a
+        # folder may also hold another build's run, which the sweep would redo.
+        builds = {sweep.get("revision")} | set(sweep.get("reused_builds", []))
+        cells = [(point["index"], ", ".join(f"{k}={v}" for k, v in point["parameters"].items()
+                                            if k != "composition.count"), method)
+                 for point in sweep["points"] for method in point["methods"]]
+    for index, label, method in cells:
+        pattern = os.path.join(folder, f"point-{index}", method, "seed-*", "report.json")
+        for path in sorted(glob.glob(pattern)):
+            run_path = os.path.join(os.path.dirname(path), "run.json")
+            if not os.path.exists(run_path):
+                continue  # not finished (run.json is written last)
+            run = load_json(run_path)
+            with reading(run_path):
+                if run.get("revision") not in builds:
+                    continue
+            report = load_json(path)
+            with reading(path):
+                # The curve and figures now, so a damaged profile fails while its file is named.
+                profile = report["profile"]
+                profile = {"curve": [float(v) for v in on_grid(profile, GRID)],
+                           "sd_percent": float(profile["sd_percent"]),
+                           "mean": float(profile["mean"])}
+            runs.setdefault(label, {"index": index, "methods": {}})
+            runs[label]["methods"].setdefault(method, []).append(profile)
+    return title
 
 
 def on_grid(profile, grid):
@@ -70,12 +92,14 @@ def main():
                         help="print point, method, runs, profile mean and sd%% (mean ± sd)")
     args = parser.parse_args()
     runs = {}
-    sweeps = [load_runs(folder, runs) for folder in args.folders]
+    titles = [load_runs(folder, runs) for folder in args.folders]
+    if not runs:
+        no_runs(args.folders, " of the sweep's build or one it reused")
+    figure_path("--out", args.out)
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    grid = [i / 100 for i in range(101)]
     fig, axes = plt.subplots(len(runs), 1, figsize=(6.4, 3.0 * len(runs)), squeeze=False)
     if args.table:
         print("| point | method | runs | profile mean | sd % of mean |")
@@ -83,15 +107,15 @@ def main():
     panels = sorted(runs.items(), key=lambda item: item[1]["index"])
     for ax, (label, panel) in zip(axes[:, 0], panels):
         for method, profiles in panel["methods"].items():
-            curves = [on_grid(p, grid) for p in profiles]
-            mean = [statistics.fmean(c[i] for c in curves) for i in range(len(grid))]
+            curves = [p["curve"] for p in profiles]
+            mean = [statistics.fmean(c[i] for c in curves) for i in range(len(GRID))]
             sd = [statistics.stdev(c[i] for c in curves) if len(curves) > 1 else 0.0
-                  for i in range(len(grid))]
+                  for i in range(len(GRID))]
             sdp = [p["sd_percent"] for p in profiles]
             spread = f" ± {statistics.stdev(sdp):.2f}" if len(sdp) > 1 else ""
-            line, = ax.plot(grid, mean, label=f"{method}: sd {statistics.fmean(sdp):.2f}{spread} %"
+            line, = ax.plot(GRID, mean, label=f"{method}: sd {statistics.fmean(sdp):.2f}{spread} %"
                             f" of mean, n={len(profiles)}")
-            ax.fill_between(grid, [m - s for m, s in zip(mean, sd)],
+            ax.fill_between(GRID, [m - s for m, s in zip(mean, sd)],
                             [m + s for m, s in zip(mean, sd)], color=line.get_color(), alpha=0.2)
             if args.table:
                 means = [p["mean"] for p in profiles]
@@ -103,17 +127,7 @@ def main():
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     axes[-1, 0].set_xlabel("fractional height")
-    def describe(sweep):
-        # A `sweep --resume --partial` summary is of a sweep still running; runs reused from
-        # other builds (--reuse-build) keep their own revision in run.json.
-        text = f"{sweep['name']} ({sweep.get('setting', 'full')} setting, rev {sweep.get('revision', '?')[:7]}"
-        if sweep.get("reused_builds"):
-            text += " and " + ", ".join(r[:7] for r in sweep["reused_builds"])
-        if sweep.get("partial"):
-            done = sweep["runs_finished"]
-            text += f", partial: {done} of {done + sweep['runs_pending']} runs"
-        return text + ")"
-    names = "\n".join(dict.fromkeys(describe(sweep) for sweep in sweeps))
+    names = "\n".join(dict.fromkeys(titles))
     fig.suptitle(f"{names}\nband: ± sd over seeds", fontsize=9)
     fig.tight_layout()
     fig.savefig(args.out, dpi=120)

@@ -18,9 +18,10 @@ runs failed (not settled by dem.max_time, or an invalid packing) is marked: its 
 those of the runs that succeeded, and it is drawn hollow. Error bars: the sd over seeds.
 """
 import argparse
-import json
 import math
 import os
+
+from sweep_runs import fail, figure_path, load_sweep, reading
 
 PHI = "packing_fraction.sensor"
 CN = "coordination.all.mean"
@@ -31,9 +32,11 @@ PAPER_CN_SENSITIVITY = 0.2       # the paper: friction 0.2–0.4 moves CN by abo
 ALL_FAILED = []  # settings where no run gave a packing, with the first reason
 
 
-def load(folder):
-    with open(os.path.join(folder, "sweep.json")) as f:
-        return json.load(f)
+def load(folder, method_filter=None):
+    """The rows of the folder's sweep.json and its build's revision."""
+    sweep = load_sweep(folder)
+    with reading(os.path.join(folder, "sweep.json")):
+        return rows_of(sweep, method_filter), sweep.get("revision", "?")[:7]
 
 
 def rows_of(sweep, method_filter=None):
@@ -62,9 +65,10 @@ def rows_of(sweep, method_filter=None):
                          "asked": (len(sweep["seeds"]) if isinstance(sweep.get("seeds"), list)
                                    else sweep.get("seeds", m[PHI]["n"])),
                          "failed": len(cell.get("failed", [])),
-                         "cpu": m["run.cpu_s"]["mean"], "phi": m[PHI]["mean"],
-                         "phi_sd": m[PHI]["sd"] or 0.0, "cn": m[CN]["mean"],
-                         "cn_sd": m[CN]["sd"] or 0.0, "n": m[PHI]["n"]})
+                         # numbers now, so a damaged summary fails while its file is named
+                         "cpu": float(m["run.cpu_s"]["mean"]), "phi": float(m[PHI]["mean"]),
+                         "phi_sd": float(m[PHI]["sd"] or 0.0), "cn": float(m[CN]["mean"]),
+                         "cn_sd": float(m[CN]["sd"] or 0.0), "n": m[PHI]["n"]})
     return rows
 
 
@@ -88,11 +92,16 @@ def main():
     parser.add_argument("--table", action="store_true")
     args = parser.parse_args()
 
-    dem = load(args.dem)
-    rows = rows_of(dem) + rows_of(load(args.deposition)) + rows_of(load(args.ls))
+    dem_rows, revision = load(args.dem)
+    rows = dem_rows + load(args.deposition)[0] + load(args.ls)[0]
     if args.bed:
-        rows += [dict(r, knob="bed " + r["knob"]) for r in rows_of(load(args.bed), "dem")]
-    ref = rows_of(dem)[0]  # the finest DEM setting: speed-dem's point 0
+        rows += [dict(r, knob="bed " + r["knob"]) for r in load(args.bed, "dem")[0]]
+    if not dem_rows:
+        fail(f"{os.path.join(args.dem, 'sweep.json')}: no point has {PHI} and run.cpu_s "
+             f"summaries; the first that does is the reference (speed-dem's point 0)")
+    if args.out:
+        figure_path("--out", args.out)
+    ref = dict(dem_rows[0])  # the finest DEM setting: speed-dem's point 0
     for r in rows:
         r["dphi"] = abs(r["phi"] - ref["phi"])
         r["dcn"] = abs(r["cn"] - ref["cn"])
@@ -166,7 +175,7 @@ def main():
         seeds = sorted({r["asked"] for r in rows})
         fig.suptitle(f"speed against error, paper-mono-35mm (4,500 beads), "
                      f"{'/'.join(map(str, seeds))} seeds a setting (bars: sd over seeds), "
-                     f"rev {dem.get('revision', '?')[:7]}", fontsize=9)
+                     f"rev {revision}", fontsize=9)
         fig.tight_layout()
         fig.savefig(args.out, dpi=120)
 

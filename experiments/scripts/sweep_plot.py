@@ -25,33 +25,42 @@ The title says the sweep's name, its setting (quick or full), the seeds per poin
 beadpack revision, so a figure can be traced to the run that made it.
 """
 import argparse
-import json
 import os
 import sys
 import textwrap
 
+from sweep_runs import fail, figure_path, load_sweep, reading
 
-def parameter_value(point, column):
-    if column == "point":
-        return float(point["index"])
+# What --x and --series take besides the sweep's parameter columns.
+BESIDES = {"--x": "point", "--series": "method"}
+
+
+def parameter(point, column, option, path):
     text = point["parameters"].get(column)
     if text is None:
-        raise SystemExit(f"sweep_plot: no parameter column '{column}'; the sweep has: "
-                         + ", ".join(sorted(point["parameters"])))
+        fail(f"{option} {column}: {path} has no such parameter column; give "
+             f"{BESIDES[option]} or one of {', '.join(sorted(point['parameters']))}")
+    return text
+
+
+def parameter_value(point, column, path):
+    if column == "point":
+        return float(point["index"])
+    text = parameter(point, column, "--x", path)
     try:
         return float(text)
     except ValueError:
         return text
 
 
-def collect(sweep, x_column, series_column, metrics, bars):
+def collect(sweep, path, x_column, series_column, metrics, bars):
     """{series: [(x, {metric: (mean, err, n)}, runs)]} in point order."""
     lines = {}
     for point in sweep["points"]:
-        x = parameter_value(point, x_column)
+        x = parameter_value(point, x_column, path)
         for method, cell in point["methods"].items():
             series = method if series_column == "method" else \
-                f"{method} {series_column}={point['parameters'].get(series_column)}"
+                f"{method} {series_column}={parameter(point, series_column, '--series', path)}"
             values = {}
             for m in metrics:
                 s = cell["metrics"].get(m)
@@ -61,7 +70,8 @@ def collect(sweep, x_column, series_column, metrics, bars):
                     err = (s["ci95"][1] - s["ci95"][0]) / 2
                 else:
                     err = s.get("sd") or 0.0
-                values[m] = (s["mean"], err, s["n"])
+                # Numbers now, so a damaged summary fails while its file is named.
+                values[m] = (float(s["mean"]), float(err), s["n"])
             lines.setdefault(series, []).append((x, values, cell["runs"]))
     return lines
 
@@ -86,34 +96,43 @@ def main():
     parser.add_argument("--out", help="PNG file to write")
     parser.add_argument("--table", action="store_true")
     args = parser.parse_args()
+    paper = []
+    for item in filter(None, args.paper.split(",")):
+        try:
+            x, y = item.split("=")
+            paper.append((float(x), float(y)))
+        except ValueError:
+            fail(f"--paper {args.paper}: {item!r} is not X=Y, two numbers "
+                 f"(e.g. --paper 0.018=0.56,0.035=0.58)")
 
     lines = {}
     titles = []
     for position, folder in enumerate(args.folders, 1):
+        sweep = load_sweep(folder)
         path = os.path.join(folder, "sweep.json")
-        try:
-            with open(path) as f:
-                sweep = json.load(f)
-        except (OSError, json.JSONDecodeError) as e:
-            raise SystemExit(f"sweep_plot: cannot read {path}: {e}")
-        for series, rows in collect(sweep, args.x, args.series, args.y, args.bars).items():
-            if series in lines:
-                series = f"{series} ({os.path.basename(os.path.normpath(folder))})"
-            if series in lines:
-                series = f"{series} #{position}"
-            lines[series] = rows
-        setting = sweep.get("setting", "full")
-        # `beadpack sweep --resume --partial` summarises a sweep still running: say so; runs
-        # kept from other builds (--reuse-build) are named after the summary's own build.
-        progress = ""
-        if sweep.get("partial"):
-            done = sweep["runs_finished"]
-            progress = f", partial: {done} of {done + sweep['runs_pending']} runs"
-        builds = [sweep.get("revision", "?")[:7]] + [r[:7] for r in sweep.get("reused_builds", [])]
-        titles.append(f"{sweep['name']} ({setting} setting, {len(sweep['seeds'])} seed(s) per "
-                      f"point{progress}, rev {' + '.join(builds)})")
+        with reading(path):
+            for series, rows in collect(sweep, path, args.x, args.series, args.y,
+                                        args.bars).items():
+                if series in lines:
+                    series = f"{series} ({os.path.basename(os.path.normpath(folder))})"
+                if series in lines:
+                    series = f"{series} #{position}"
+                lines[series] = rows
+            setting = sweep.get("setting", "full")
+            # `beadpack sweep --resume --partial` summarises a sweep still running: say so;
+            # runs kept from other builds (--reuse-build) are named after the summary's own.
+            progress = ""
+            if sweep.get("partial"):
+                done = sweep["runs_finished"]
+                progress = f", partial: {done} of {done + sweep['runs_pending']} runs"
+            builds = [sweep.get("revision", "?")[:7]] + [r[:7] for r in
+                                                         sweep.get("reused_builds", [])]
+            titles.append(f"{sweep['name']} ({setting} setting, {len(sweep['seeds'])} seed(s) "
+                          f"per point{progress}, rev {' + '.join(builds)})")
     # One line per sweep, wrapped to the figure's width.
     title = "\n".join(textwrap.fill(t, 90) for t in dict.fromkeys(titles))
+    if args.out:
+        figure_path("--out", args.out, make_folder=True)
 
     if args.table:
         header = [args.x, "method", "runs"] + args.y
@@ -137,10 +156,6 @@ def main():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
 
-        paper = []
-        for item in filter(None, args.paper.split(",")):
-            x, y = item.split("=")
-            paper.append((float(x), float(y)))
         fig, axes = plt.subplots(len(args.y), 1, figsize=(6.4, 3.2 * len(args.y)), squeeze=False)
         for ax, metric in zip(axes[:, 0], args.y):
             for series, rows in lines.items():
@@ -161,7 +176,6 @@ def main():
         axes[-1, 0].set_xlabel(args.xlabel or args.x)
         axes[0, 0].set_title(title + f"\nerror bars: {args.bars} over seeds", fontsize=9)
         fig.tight_layout()
-        os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
         fig.savefig(args.out, dpi=120)
         print(f"sweep_plot: wrote {args.out}", file=sys.stderr)
 
