@@ -13,13 +13,11 @@ Standard library only. Metrics are report.json dotted paths (run.json's under `r
 Bad input (no sweep.json, a point the sweep does not have) exits with code 2.
 """
 import argparse
-import json
 import math
 import pathlib
 import statistics
-import sys
 
-from sweep_runs import run_dirs
+from sweep_runs import fail, load_json, load_sweep, reading, run_dirs
 
 # Two-sided 95 % Student t quantiles for 1..30 degrees of freedom (then the normal's 1.96).
 T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
@@ -34,11 +32,6 @@ def lookup(doc, dotted):
             return None
         node = node[part]
     return node if isinstance(node, (int, float)) and not isinstance(node, bool) else None
-
-
-def fail(message):
-    print(f"paired.py: {message}", file=sys.stderr)
-    sys.exit(2)
 
 
 def values(sweep_dir, point, method, metric):
@@ -56,7 +49,7 @@ def values(sweep_dir, point, method, metric):
             path, key = seed_dir / "report.json", metric
         if not path.exists():
             continue
-        v = lookup(json.loads(path.read_text()), key)
+        v = lookup(load_json(path), key)
         if v is not None and math.isfinite(v):
             out[seed_dir.name] = float(v)
     return out
@@ -70,15 +63,9 @@ def main():
     ap.add_argument("--metric", action="append", required=True)
     ap.add_argument("--method", default="dem")
     a = ap.parse_args()
-    sweep_json = a.sweep_dir / "sweep.json"
-    try:
-        sweep = json.loads(sweep_json.read_text())
+    sweep = load_sweep(str(a.sweep_dir))
+    with reading(str(a.sweep_dir / "sweep.json")):
         points = [p["index"] for p in sweep["points"]]
-    except FileNotFoundError:
-        fail(f"{sweep_json}: no such file (a sweep run by shards writes it with "
-             f"`beadpack sweep FILE --out DIR --resume --partial`)")
-    except (OSError, ValueError, KeyError, TypeError) as err:
-        fail(f"{sweep_json}: not a beadpack sweep.json ({err})")
     if a.base not in points:
         fail(f"--base {a.base}: the sweep has points {points}")
     try:

@@ -13,11 +13,10 @@ of the points whose parameter columns agree, key and value; a method found in tw
 the same point has its runs pooled, so give each method from one folder only.
 """
 import argparse
-import glob
 import os
 import statistics
 
-from sweep_runs import figure_path, load_json, load_sweep, no_runs, reading
+from sweep_runs import figure_path, finished_run_dirs, load_json, load_sweep, no_runs, reading
 
 GRID = [i / 100 for i in range(101)]
 
@@ -45,12 +44,14 @@ def load_runs(folder, runs):
         cells = [(point["index"], ", ".join(f"{k}={v}" for k, v in point["parameters"].items()
                                             if k != "composition.count"), method)
                  for point in sweep["points"] for method in point["methods"]]
+    by_cell = {}
+    for run_dir in finished_run_dirs([folder]):
+        point, method = os.path.relpath(run_dir, folder).replace(os.sep, "/").split("/")[:2]
+        by_cell.setdefault((point, method), []).append(run_dir)
     for index, label, method in cells:
-        pattern = os.path.join(folder, f"point-{index}", method, "seed-*", "report.json")
-        for path in sorted(glob.glob(pattern)):
-            run_path = os.path.join(os.path.dirname(path), "run.json")
-            if not os.path.exists(run_path):
-                continue  # not finished (run.json is written last)
+        for run_dir in by_cell.get((f"point-{index}", method), []):
+            run_path = os.path.join(run_dir, "run.json")
+            path = os.path.join(run_dir, "report.json")
             run = load_json(run_path)
             with reading(run_path):
                 if run.get("revision") not in builds:

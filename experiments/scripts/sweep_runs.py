@@ -36,15 +36,6 @@ def finished_run_dirs(folders):
                 yield run_dir
 
 
-def finished_runs(folders):
-    """(run.json, report.json) of every finished run under `folders`, in path order."""
-    for run_dir in finished_run_dirs(folders):
-        with open(os.path.join(run_dir, "run.json")) as fh:
-            run = json.load(fh)
-        with open(os.path.join(run_dir, "report.json")) as fh:
-            yield run, json.load(fh)
-
-
 def small_fraction(run):
     """The run's small-bead (species S) volume fraction, from its resolved scene."""
     return float(run["scene"]["composition"]["volume_fractions"].get("S", 0.0))

@@ -124,7 +124,7 @@ class PairedTest(unittest.TestCase):
         (self.sweep / "sweep.json").write_text("{not json")
         out = paired(self.sweep, "--base", 0, "--metric", "packing_fraction.global")
         self.assertEqual(out.returncode, 2, out.stderr)
-        self.assertIn("not a beadpack sweep.json", out.stderr)
+        self.assertIn("sweep.json: not a JSON file", out.stderr)
 
 
 if __name__ == "__main__":
