@@ -39,6 +39,14 @@ def load(folder, method_filter=None):
         return rows_of(sweep, method_filter), sweep.get("revision", "?")[:7]
 
 
+def cpu_seconds(value):
+    """A run's mean CPU time, > 0 s: the speed-ups divide by it and the time axis is a log."""
+    cpu = float(value)
+    if not cpu > 0 or math.isinf(cpu):
+        raise ValueError(f"run.cpu_s mean {value}: a CPU time is finite and > 0 s")
+    return cpu
+
+
 def rows_of(sweep, method_filter=None):
     rows = []
     for point in sweep["points"]:
@@ -66,7 +74,7 @@ def rows_of(sweep, method_filter=None):
                                    else sweep.get("seeds", m[PHI]["n"])),
                          "failed": len(cell.get("failed", [])),
                          # numbers now, so a damaged summary fails while its file is named
-                         "cpu": float(m["run.cpu_s"]["mean"]), "phi": float(m[PHI]["mean"]),
+                         "cpu": cpu_seconds(m["run.cpu_s"]["mean"]), "phi": float(m[PHI]["mean"]),
                          "phi_sd": float(m[PHI]["sd"] or 0.0), "cn": float(m[CN]["mean"]),
                          "cn_sd": float(m[CN]["sd"] or 0.0), "n": m[PHI]["n"]})
     return rows

@@ -271,6 +271,11 @@ class BadInputTest(unittest.TestCase):
                      lambda d: d["points"][1]["methods"]["dem"]["metrics"].pop(CN))
         self.assertBad("speed_error", [good, no_cn, good, "--table"],
                        f"{no_cn}/sweep.json: not a beadpack sweep.json (no key '{CN}')")
+        no_time = edit(self.sweep(), "sweep.json", lambda d: d["points"][1]["methods"]["dem"][
+            "metrics"]["run.cpu_s"].update(mean=0.0))
+        self.assertBad("speed_error", [good, good, no_time, "--table"],
+                       f"{no_time}/sweep.json: not a beadpack sweep.json (run.cpu_s mean 0.0: "
+                       "a CPU time is finite and > 0 s)")
         self.assertBad("speed_error", [good, good, good, "--table", "--out",
                                        self.nowhere / "speed.png"],
                        f"--out {self.nowhere}/speed.png: no such folder")
