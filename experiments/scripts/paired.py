@@ -88,11 +88,15 @@ def main():
                 continue
             d = [other[s] - ref[s] for s in seeds]
             mean = statistics.fmean(d)
-            sd = statistics.stdev(d) if len(d) > 1 else float("nan")
-            half = T95[min(len(d) - 1, len(T95)) - 1] * sd / math.sqrt(len(d)) if len(d) > 1 else float("nan")
+            if len(d) > 1:
+                sd = statistics.stdev(d)
+                half = T95[min(len(d) - 1, len(T95)) - 1] * sd / math.sqrt(len(d))
+                spread = f"{sd:.4f} | [{mean - half:+.4f}, {mean + half:+.4f}]"
+            else:
+                spread = "– | –"  # one seed pair: no sd, no interval
             base_mean = statistics.fmean(ref[s] for s in seeds)
-            print(f"| {metric} | {p} | {base_mean:.4f} | {mean:+.4f} | {sd:.4f} | "
-                  f"[{mean - half:+.4f}, {mean + half:+.4f}] | {100 * mean / base_mean:+.2f} % | {len(d)} |")
+            print(f"| {metric} | {p} | {base_mean:.4f} | {mean:+.4f} | {spread} | "
+                  f"{100 * mean / base_mean:+.2f} % | {len(d)} |")
 
 
 if __name__ == "__main__":

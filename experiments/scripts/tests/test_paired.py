@@ -55,7 +55,8 @@ class PairedTest(unittest.TestCase):
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory()
         self.sweep = Path(self.tmp.name) / "sweep"
-        write(self.sweep / "sweep.json", {"points": [{"index": 0}, {"index": 1}, {"index": 2}]})
+        write(self.sweep / "sweep.json",
+              {"points": [{"index": 0}, {"index": 1}, {"index": 2}, {"index": 3}]})
         # Point 1 differs from point 0 by 0.001, 0.002, 0.003 seed by seed: mean 0.002, sd
         # exactly 0.001, whatever the base values' own scatter (0.5 to 0.7).
         for seed, (base, diff) in enumerate([(0.5, 0.001), (0.6, 0.002), (0.7, 0.003)], 1):
@@ -70,6 +71,9 @@ class PairedTest(unittest.TestCase):
         # Point 2 has two of the seeds: differences 0.01 and 0.03 (mean 0.02, sd sqrt(2)/100).
         run_folder(self.sweep, 2, 1, 0.51, 0.0)
         run_folder(self.sweep, 2, 2, 0.63, 0.0)
+
+        # Point 3 has one seed in common with point 0: a difference of 0.05, and no spread.
+        run_folder(self.sweep, 3, 3, 0.75, 0.0)
 
     def tearDown(self):
         self.tmp.cleanup()
@@ -98,6 +102,13 @@ class PairedTest(unittest.TestCase):
         half = t95(1) * math.sqrt(2) / 100 / math.sqrt(2)  # 12.706 x 0.01
         self.assertEqual(ci, f"[{0.02 - half:+.4f}, {0.02 + half:+.4f}]")
 
+    def test_one_seed_has_no_spread(self):
+        out = paired(self.sweep, "--base", 0, "--against", 3, "--metric",
+                     "packing_fraction.global")
+        self.assertEqual(out.returncode, 0, out.stderr)
+        cells = row(out.stdout, "packing_fraction.global", 3)
+        self.assertEqual(cells[2:], ["0.7000", "+0.0500", "–", "–", "+7.14 %", "1"])
+
     def test_run_json_metrics(self):
         # run.cpu_s reads run.json: differences 10, 20, 30 s, so mean 20 and sd 10.
         out = paired(self.sweep, "--base", 0, "--against", 1, "--metric", "run.cpu_s")
@@ -107,7 +118,7 @@ class PairedTest(unittest.TestCase):
 
     def test_bad_input_exits_2_with_the_reason(self):
         cases = [
-            (["--base", 7], "--base 7: the sweep has points [0, 1, 2]"),
+            (["--base", 7], "--base 7: the sweep has points [0, 1, 2, 3]"),
             (["--base", 0, "--against", "1,x"], "--against '1,x'"),
             (["--base", 0, "--against", "1,5"], "points [5] are not in the sweep's"),
         ]
