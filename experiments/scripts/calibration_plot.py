@@ -20,35 +20,19 @@ Error bars are the sd over seeds, not the paired interval that calibration.md qu
 points of one sweep share their seeds, so their differences are surer than the bars suggest.
 """
 import argparse
-import json
-import os
-import sys
 
-
-def bad_input(message):
-    """Bad input is exit 2 with its message, as everywhere in beadpack."""
-    print(message, file=sys.stderr)
-    sys.exit(2)
-
-
-def load(folder):
-    path = os.path.join(folder, "sweep.json")
-    try:
-        with open(path) as f:
-            return json.load(f)
-    except (OSError, json.JSONDecodeError) as e:
-        bad_input(f"calibration_plot: cannot read {path}: {e}")
+from sweep_runs import fail, load_sweep
 
 
 def split_spec(spec, what):
     label, sep, rest = spec.partition("=")
     folder, sep2, points = rest.rpartition(":")
     if not sep or not sep2 or not label or not folder:
-        bad_input(f"calibration_plot: --{what} '{spec}' is not LABEL=DIR:POINTS")
+        fail(f"--{what} '{spec}' is not LABEL=DIR:POINTS")
     try:
         return label, folder, [int(p) for p in points.split(",")]
     except ValueError:
-        bad_input(f"calibration_plot: --{what} '{spec}': points must be integers")
+        fail(f"--{what} '{spec}': points must be integers")
 
 
 def point_metric(sweep, index, metric, folder):
@@ -56,10 +40,10 @@ def point_metric(sweep, index, metric, folder):
         if point["index"] == index:
             s = point["methods"]["dem"]["metrics"].get(metric)
             if s is None or s.get("mean") is None:
-                bad_input(f"calibration_plot: {folder} point {index} has no {metric}")
+                fail(f"{folder} point {index} has no {metric}")
             friction = point["scene"].get("material", {}).get("friction")
             return friction, s["mean"], s.get("sd") or 0.0, s["n"]
-    bad_input(f"calibration_plot: {folder} has no point {index}")
+    fail(f"{folder} has no point {index}")
 
 
 def main():
@@ -71,7 +55,7 @@ def main():
     parser.add_argument("--out", required=True)
     args = parser.parse_args()
     if not args.friction and not args.binary:
-        bad_input("calibration_plot: give --friction and/or --binary")
+        fail("give --friction and/or --binary")
 
     import matplotlib
     matplotlib.use("Agg")
@@ -81,15 +65,15 @@ def main():
     ax_f.axhspan(-0.5, 0.5, color="0.85", label="paper: < 0.5 % over 0.2–0.4")
     for spec in args.friction:
         label, folder, points = split_spec(spec, "friction")
-        sweep = load(folder)
+        sweep = load_sweep(folder)
         rows = [point_metric(sweep, p, args.metric, folder) for p in points]
         if any(r[0] is None for r in rows):
-            bad_input(f"calibration_plot: --friction '{label}': a point has no "
+            fail(f"--friction '{label}': a point has no "
                              "material.friction")
         rows.sort()
         base = [r for r in rows if abs(r[0] - 0.3) < 1e-9]
         if not base:
-            bad_input(f"calibration_plot: --friction '{label}' has no point at μ 0.3")
+            fail(f"--friction '{label}' has no point at μ 0.3")
         ref = base[0][1]
         n = min(r[3] for r in rows)
         ax_f.errorbar([r[0] for r in rows], [100 * (r[1] / ref - 1) for r in rows],
@@ -104,7 +88,7 @@ def main():
     labels, means, errs, colours = [], [], [], []
     for spec in args.binary:
         label, folder, points = split_spec(spec, "binary")
-        _, mean, sd, n = point_metric(load(folder), points[0], args.metric, folder)
+        _, mean, sd, n = point_metric(load_sweep(folder), points[0], args.metric, folder)
         labels.append(f"{label}\n({n} seed{'s' if n > 1 else ''})")
         means.append(mean)
         errs.append(sd)

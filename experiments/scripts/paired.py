@@ -17,7 +17,7 @@ import math
 import pathlib
 import statistics
 
-from sweep_runs import fail, load_json, load_sweep, reading, run_dirs
+from sweep_runs import fail, finished_run_dirs, load_json, load_sweep, reading
 
 # Two-sided 95 % Student t quantiles for 1..30 degrees of freedom (then the normal's 1.96).
 T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
@@ -35,23 +35,21 @@ def lookup(doc, dotted):
 
 
 def values(sweep_dir, point, method, metric):
-    """seed label -> value for one point and method, over the sweep's exact run folders (a
-    copy moved aside by hand, seed-1.old, would otherwise pair with nothing or be counted)."""
+    """seed label -> value for one point and method, over the sweep's finished runs (its
+    exact run folders with run.json, written last, and report.json: a copy moved aside by
+    hand, seed-1.old, or a run stopped part way is no run to pair)."""
     out = {}
-    prefix = f"point-{point}/{method}/"
-    for rel in run_dirs(sweep_dir):
-        if not rel.startswith(prefix):
+    cell = sweep_dir / f"point-{point}" / method
+    for run_dir in map(pathlib.Path, finished_run_dirs([str(sweep_dir)])):
+        if run_dir.parent != cell:
             continue
-        seed_dir = sweep_dir / rel
         if metric.startswith("run."):
-            path, key = seed_dir / "run.json", metric[4:]
+            path, key = run_dir / "run.json", metric[4:]
         else:
-            path, key = seed_dir / "report.json", metric
-        if not path.exists():
-            continue
+            path, key = run_dir / "report.json", metric
         v = lookup(load_json(path), key)
         if v is not None and math.isfinite(v):
-            out[seed_dir.name] = float(v)
+            out[run_dir.name] = float(v)
     return out
 
 

@@ -22,18 +22,14 @@ import subprocess
 import sys
 import tempfile
 
-
-def bad_input(message):
-    """Bad input is exit 2 with its message, as everywhere in beadpack."""
-    print(message, file=sys.stderr)
-    sys.exit(2)
+from sweep_runs import fail
 
 
 def floats(text, option):
     try:
         return [float(v) for v in text.split(",") if v]
     except ValueError:
-        bad_input(f"permeability_scaling: {option} '{text}' is not a comma-separated list of numbers")
+        fail(f"{option} '{text}' is not a comma-separated list of numbers")
 
 
 def analyze(beadpack, packing, diameter, height, gap, out):
@@ -55,7 +51,7 @@ def scaled_copy(packing, s, path):
         rows = csv.reader(src)
         header = next(rows, [])
         if not all(c in header for c in ("x", "y", "z", "r")):
-            bad_input(f"permeability_scaling: {packing}: the header must name x, y, z and r "
+            fail(f"{packing}: the header must name x, y, z and r "
                       f"(a beadpack packing.csv); it is {','.join(header) or 'empty'}")
         columns = [header.index(c) for c in ("x", "y", "z", "r")]
         out = csv.writer(dst)
@@ -85,17 +81,17 @@ def main():
     args = parser.parse_args()
     cylinder = floats(args.cylinder, "--cylinder")
     if len(cylinder) != 2 or min(cylinder) <= 0:
-        bad_input(f"permeability_scaling: --cylinder '{args.cylinder}' is not D,H in metres, both > 0")
+        fail(f"--cylinder '{args.cylinder}' is not D,H in metres, both > 0")
     diameter, height = cylinder
     scales, gaps = floats(args.scales, "--scales"), floats(args.gaps, "--gaps")
     if not scales or not gaps or min(scales + gaps) <= 0:
-        bad_input("permeability_scaling: --scales and --gaps take positive numbers")
+        fail("--scales and --gaps take positive numbers")
     if len(set(scales)) < len(scales) or len(set(gaps)) < len(gaps):
-        bad_input("permeability_scaling: --scales and --gaps take distinct values "
+        fail("--scales and --gaps take distinct values "
                          "(a repeated one adds nothing to the fitted slope)")
     gap = gaps[len(gaps) // 2]
     if not os.path.isfile(args.packing):
-        bad_input(f"permeability_scaling: no packing file {args.packing}")
+        fail(f"no packing file {args.packing}")
 
     with tempfile.TemporaryDirectory() as tmp:
         by_scale = []

@@ -28,19 +28,13 @@ running in. Standard library only.
 import argparse
 import json
 import os
-import sys
 import tempfile
 
-from sweep_runs import run_dirs  # the sweep's point-N/METHOD/seed-N folders, exactly
+from sweep_runs import fail, run_dirs  # run_dirs: the sweep's point-N/METHOD/seed-N folders
 
 # Files are written as beadpack writes its own (0666 less the umask), not mkstemp's 0600.
 UMASK = os.umask(0)
 os.umask(UMASK)
-
-
-def fail(message, code=2):
-    print(f"run_archive: {message}", file=sys.stderr)
-    sys.exit(code)
 
 
 def read_object(path):

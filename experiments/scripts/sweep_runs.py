@@ -41,11 +41,11 @@ def small_fraction(run):
     return float(run["scene"]["composition"]["volume_fractions"].get("S", 0.0))
 
 
-def fail(message):
+def fail(message, code=2):
     """Bad input: the message on stderr, named after the script as argparse names its own
-    errors, and exit code 2 (argparse's too)."""
+    errors, and exit code 2 (argparse's too); a failure that is not the input's, code 1."""
     print(f"{os.path.basename(sys.argv[0])}: {message}", file=sys.stderr)
-    sys.exit(2)
+    sys.exit(code)
 
 
 def load_json(path):

@@ -68,6 +68,11 @@ class PairedTest(unittest.TestCase):
         run_folder(self.sweep, 0, 1, 0.0, 1.0, name="seed-1.old")
         run_folder(self.sweep, 1, 1, 9.0, 1.0, name="seed-1.old")
         run_folder(self.sweep, 1, 4, 9.0, 1.0)
+        # A run stopped part way in point 1 (report.json, but not run.json, which is written
+        # last) beside a finished seed 5 in point 0: not a pair.
+        run_folder(self.sweep, 0, 5, 0.0, 1.0)
+        run_folder(self.sweep, 1, 5, 9.0, 1.0)
+        (self.sweep / "point-1" / "dem" / "seed-5" / "run.json").unlink()
         # Point 2 has two of the seeds: differences 0.01 and 0.03 (mean 0.02, sd sqrt(2)/100).
         run_folder(self.sweep, 2, 1, 0.51, 0.0)
         run_folder(self.sweep, 2, 2, 0.63, 0.0)
