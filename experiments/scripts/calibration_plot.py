@@ -68,8 +68,7 @@ def main():
         sweep = load_sweep(folder)
         rows = [point_metric(sweep, p, args.metric, folder) for p in points]
         if any(r[0] is None for r in rows):
-            fail(f"--friction '{label}': a point has no "
-                             "material.friction")
+            fail(f"--friction '{label}': a point has no material.friction")
         rows.sort()
         base = [r for r in rows if abs(r[0] - 0.3) < 1e-9]
         if not base:

@@ -38,9 +38,8 @@ def analyze(beadpack, packing, diameter, height, gap, out):
     done = subprocess.run(cmd, capture_output=True, text=True)
     if done.returncode != 0:
         # beadpack's own exit code: 2 for a packing it refuses, 1 for a failed run
-        print(f"permeability_scaling: {' '.join(cmd)} failed (exit {done.returncode}):\n"
-              f"{done.stderr}", file=sys.stderr)
-        sys.exit(done.returncode)
+        fail(f"{' '.join(cmd)} failed (exit {done.returncode}):\n{done.stderr}",
+             code=done.returncode)
     with open(out) as f:
         report = json.load(f)
     return report["permeability"]["k"], report["windows"]["L-L"]["radius_mean"]
@@ -52,7 +51,7 @@ def scaled_copy(packing, s, path):
         header = next(rows, [])
         if not all(c in header for c in ("x", "y", "z", "r")):
             fail(f"{packing}: the header must name x, y, z and r "
-                      f"(a beadpack packing.csv); it is {','.join(header) or 'empty'}")
+                 f"(a beadpack packing.csv); it is {','.join(header) or 'empty'}")
         columns = [header.index(c) for c in ("x", "y", "z", "r")]
         out = csv.writer(dst)
         out.writerow(header)
@@ -88,7 +87,7 @@ def main():
         fail("--scales and --gaps take positive numbers")
     if len(set(scales)) < len(scales) or len(set(gaps)) < len(gaps):
         fail("--scales and --gaps take distinct values "
-                         "(a repeated one adds nothing to the fitted slope)")
+             "(a repeated one adds nothing to the fitted slope)")
     gap = gaps[len(gaps) // 2]
     if not os.path.isfile(args.packing):
         fail(f"no packing file {args.packing}")
