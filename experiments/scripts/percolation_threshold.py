@@ -93,6 +93,17 @@ def means_by_fraction(pairs):
     return {f: sum(v) / len(v) for f, v in sorted(values.items())}
 
 
+def seeds_label(pairs):
+    """How many runs each fraction of (f, value) pairs holds, for a legend: "3 seeds", or
+    "1–3 seeds a point" when a curve was completed with single runs, so that a one-run point
+    is not read as the largest count."""
+    per_point = {}
+    for f, _ in pairs:
+        per_point[f] = per_point.get(f, 0) + 1
+    fewest, most = min(per_point.values()), max(per_point.values())
+    return f"{most} seeds" if fewest == most else f"{fewest}–{most} seeds a point"
+
+
 def plot(groups, clusters, out):
     """Spanning probability and largest L cluster fraction against the small fraction, one
     line per vessel and method (matplotlib, imported only when asked for)."""
@@ -102,10 +113,9 @@ def plot(groups, clusters, out):
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
     for (vessel, method), samples in ordered(groups):
         label = f"{method}, {vessel * 1000:.0f} mm"
-        seeds = max(sum(1 for g, _ in samples if g == f) for f, _ in samples)
         spans = means_by_fraction(samples)
         top.plot([100 * f for f in spans], list(spans.values()), "o-",
-                 label=f"{label} ({seeds} seeds)")
+                 label=f"{label} ({seeds_label(samples)})")
         sizes = means_by_fraction(clusters[(vessel, method)])
         bottom.plot([100 * f for f in sizes], list(sizes.values()), "o-", label=label)
     top.set_ylabel("spanning probability (L-L network)")
