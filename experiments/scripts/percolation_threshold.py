@@ -21,6 +21,7 @@ import math
 import os
 import random
 import sys
+from collections import Counter
 
 from sweep_runs import fail, figure_path, reading, small_fraction, study_runs
 
@@ -97,10 +98,8 @@ def seeds_label(pairs):
     """How many runs each fraction of (f, value) pairs holds, for a legend: "3 seeds", or
     "1–3 seeds a point" when a curve was completed with single runs, so that a one-run point
     is not read as the largest count."""
-    per_point = {}
-    for f, _ in pairs:
-        per_point[f] = per_point.get(f, 0) + 1
-    fewest, most = min(per_point.values()), max(per_point.values())
+    per_point = Counter(f for f, _ in pairs).values()
+    fewest, most = min(per_point), max(per_point)
     return f"{most} seeds" if fewest == most else f"{fewest}–{most} seeds a point"
 
 
